@@ -8,6 +8,11 @@ errors.  After a call has passed validation the context hands the renderer plain
 * ``draw(DrawCall)``
 * ``read_pixels(target, x, y, width, height) -> uint8 (height, width, 4)`` rows bottom-up
   (the context converts to the requested format/type and packs into the caller's array)
+* ``flush()`` (optional): finish deferred work.  A renderer may defer the effects of draws
+  (the software renderer defers colour) as long as its own ``clear``/``read_pixels``/``draw``
+  see them; the context calls ``flush()`` before it reads or changes storage itself
+  (compositing the drawing buffer, texture image uploads/copies/mipmaps, renderbuffer
+  storage, ``finish``/``flush``).  Depth and stencil are never deferred.
 
 The default renderer is ``pywebgl.pipeline.software_renderer.SoftwareRenderer``.  A second
 renderer (the viewer's browser WebGL) plugs in behind the same context.
@@ -179,6 +184,9 @@ class NullRenderer:
         return None
 
     def draw(self, call: DrawCall) -> None:
+        return None
+
+    def flush(self) -> None:
         return None
 
     def read_pixels(

@@ -181,6 +181,13 @@ class InsightRenderer:
         self.inner.clear(target, request)
 
     def draw(self, call: DrawCall) -> None:
+        try:
+            self._draw(call)
+        finally:
+            # inspection reads the targets after every draw: no deferred work in between
+            self.flush()
+
+    def _draw(self, call: DrawCall) -> None:
         if not self.recording or call.target is None:
             self.inner.draw(call)
             return
@@ -198,6 +205,12 @@ class InsightRenderer:
             self.inner.draw(call)
         finally:
             tracer_owner.tracer = previous
+
+    def flush(self) -> None:
+        """Forward ``Renderer.flush`` (deferred work of the inner renderer)."""
+        flush = getattr(self.inner, "flush", None)
+        if flush is not None:
+            flush()
 
     def read_pixels(
         self, target: RenderTarget, x: int, y: int, width: int, height: int

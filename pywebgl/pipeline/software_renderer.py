@@ -16,9 +16,24 @@ there while staying vectorised (DESIGN.md "Rasterization and ordering"):
 * **layers** (everything else): fragments are shaded in chunks in primitive order; inside a
   chunk each fragment gets its rank among the chunk's fragments on the same pixel, and rank
   0, 1, ... are each one vectorised pass of stencil/depth/blend over distinct pixels.
+
+**Deferred colour** (``defer=True``, what the WebGL context uses): a resolve-first draw with
+the colour mask all on (or all off) writes its depth at once but only *claims* its winning
+pixels in a frame-level owner image (draw, primitive); the colour of the pixels still owned
+at ``flush()`` is shaded once, by the draw that owns them.  A later draw that wins a pixel
+takes it over, so fragments hidden by later draws are never shaded (hidden-surface removal
+across draws, as tile-based GPUs do).  The result equals immediate execution because such
+draws' colour writes replace the pixel whatever was there, shading reads nothing the later
+draws change (uniforms, vertices and textures are the draw's snapshot; depth is current), and
+quads are evaluated analytically per primitive.  Anything else flushes first: a draw that is
+not resolve-first (blending, stencil, discard, partial colour mask), a draw to other storage,
+``clear``, ``read_pixels``, and ``flush()`` — which the API layer calls before it reads or
+changes storage itself (canvas compositing, texture uploads, finish/flush).
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 
@@ -47,7 +62,7 @@ from pywebgl.pipeline.fragment_ops import (
 )
 from pywebgl.pipeline.fragment_stage import needs_quads, shade_fragments
 from pywebgl.pipeline.framebuffer import clear as fb_clear
-from pywebgl.pipeline.framebuffer import depth_key_max, stored_depth_keys
+from pywebgl.pipeline.framebuffer import depth_from_keys, depth_key_max, stored_depth_keys
 from pywebgl.pipeline.framebuffer import read_pixels as fb_read_pixels
 from pywebgl.pipeline.interpolate import (
     _const,
@@ -67,11 +82,20 @@ from pywebgl.pipeline.setup import (
     to_window,
 )
 from pywebgl.pipeline.vertex_stage import shade_vertices
-from pywebgl.renderer import ClearRequest, DrawCall, RenderTarget, TextureSnapshot
+from pywebgl.renderer import (
+    ClearRequest,
+    DrawCall,
+    FixedFunctionState,
+    RenderTarget,
+    TextureSnapshot,
+)
 
 _KEY_MAX = np.iinfo(np.int64).max
 _QUAD_DX = np.array([0, 1, 0, 1], dtype=np.int64)
 _QUAD_DY = np.array([0, 0, 1, 1], dtype=np.int64)
+
+_MAX_PENDING_DRAWS = 1024  # deferred draws held before a forced flush (and their arrays)
+_MAX_PENDING_BYTES = 1 << 28  # ... and the bytes of their varyings
 
 _PRIM_BITS = 33  # low key bits: index into the draw's set-up primitives (30 bits of z above:
 # float32 depth keys of [0, 1] are < 2**30, framebuffer.quantize_depth)
@@ -103,7 +127,9 @@ class SoftwareRenderer:
 
     ``chunk`` bounds the fragments handled per NumPy batch (memory and cache);
     ``sampler_factory`` turns a TextureSnapshot into a Sampler; ``early_depth`` can be set
-    False to force the layered path (tests compare both).
+    False to force the layered path (tests compare both).  ``defer`` enables deferred
+    colour (module docstring): the owner of the storage must then call ``flush()`` before
+    it reads or writes colour or texture storage other than through this renderer.
     """
 
     def __init__(
@@ -111,11 +137,15 @@ class SoftwareRenderer:
         chunk: int = DEFAULT_CHUNK,
         sampler_factory=None,
         early_depth: bool = True,
+        defer: bool = False,
     ) -> None:
         tune_malloc()  # keep large temporaries in the heap (pipeline/memory.py)
         self.chunk = chunk
         self.sampler_factory = sampler_factory or default_sampler_factory
         self.early_depth = early_depth
+        self.defer = defer
+        self._pending: _Deferred | None = None
+        self._owner: np.ndarray | None = None  # flat int64 owner image of deferred colour
         # Optional tracer (insight tools): called as tracer(stage, draw_id, batch) with the
         # stage's output batch: "vertices", "primitives", "clipped", "setup", "fragments"
         # (FragmentBatch), "shaded" (FragmentOutput).  None costs nothing.
@@ -127,12 +157,23 @@ class SoftwareRenderer:
     # -- Renderer protocol ------------------------------------------------------------------
 
     def clear(self, target: RenderTarget, request: ClearRequest) -> None:
+        self.flush()
         fb_clear(target, request)
 
     def read_pixels(
         self, target: RenderTarget, x: int, y: int, width: int, height: int
     ) -> np.ndarray:
+        self.flush()
         return fb_read_pixels(target, x, y, width, height)
+
+    def flush(self) -> None:
+        """Shade and write the colour of deferred draws (no-op when nothing is pending)."""
+        pending = self._pending
+        if pending is None:
+            return
+        self._pending = None
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+            self._flush_pending(pending)
 
     def draw(self, call: DrawCall) -> None:
         # NaN/inf from shaders must neither raise nor warn (their results are undefined)
@@ -143,6 +184,8 @@ class SoftwareRenderer:
         target = call.target
         if target is None or call.count <= 0:
             return
+        if self._pending is not None and not self._pending.holds(target):
+            self.flush()  # before vertex shading: it may sample the pending target's texture
         state = call.state
         vx, vy, vw, vh = state.viewport
         rect = clip_rect(state, target.width, target.height)
@@ -191,9 +234,15 @@ class SoftwareRenderer:
         views = TargetViews(target)
         ctx = _DrawContext(call, setup, win, vb.varyings, samplers, quads, views, rect)
         key_mode = self._resolve_mode(call, views)
+        if key_mode == "never":
+            return
+        if key_mode is not None and self._deferrable(call, views, vb.varyings):
+            ctx.defer = True
+        elif self._pending is not None:
+            self.flush()  # this draw reads or partially writes colour: pending first
         if key_mode is None:
             self._draw_layers(ctx)
-        elif key_mode != "never":
+        else:
             self._draw_resolved(ctx, key_mode)
 
     # -- helpers ----------------------------------------------------------------------------
@@ -263,6 +312,92 @@ class SoftwareRenderer:
             gl.GREATER: "greater",
             gl.GEQUAL: "gequal",
         }.get(f)
+
+    def _deferrable(self, call: DrawCall, views: TargetViews, varyings: np.ndarray) -> bool:
+        """Whether a resolve-first draw can join the deferred colour (module docstring)."""
+        if not self.defer or self.tracer is not None or views.color is None:
+            return False
+        mask = call.state.color_mask
+        if any(mask) and not all(mask):
+            return False
+        p = self._pending
+        if p is not None and (
+            len(p.draws) >= _MAX_PENDING_DRAWS or p.nbytes + varyings.nbytes > _MAX_PENDING_BYTES
+        ):
+            self.flush()
+        return True
+
+    def _defer_winners(self, ctx: _DrawContext, touched: np.ndarray, tri: np.ndarray,
+                       zq: np.ndarray | None) -> None:  # fmt: skip
+        """A deferred draw's resolved winners (sorted flat pixels that pass every test):
+        write their depth now, claim their colour in the owner image."""
+        views, state = ctx.views, ctx.call.state
+        width = views.width
+        bits = views.target.depth_bits
+        if state.depth_test and views.has_depth and state.depth_mask:
+            if zq is None:
+                py, px = _split_sorted(touched, width)
+                zq = quantize_depth(plane_z(ctx.setup, tri, px, py), bits)
+            views.set_depth(touched, depth_from_keys(zq, bits))
+        if not any(state.color_mask):
+            return  # depth only: the pixels keep their colour and its owner
+        p = self._pending
+        if p is None:
+            p = self._pending = _Deferred(views)
+            size = width * views.target.height
+            if self._owner is None or self._owner.shape[0] < size:
+                self._owner = np.full(size, _KEY_MAX, dtype=np.int64)
+        d = len(p.draws)
+        p.draws.append(ctx)
+        p.nbytes += ctx.varyings.nbytes
+        owner = self._owner
+        owner[touched] = (touched.dtype.type(d) << _PRIM_BITS) | tri
+        p.ylo = min(p.ylo, int(touched[0]) // width)
+        p.yhi = max(p.yhi, int(touched[-1]) // width)
+
+    def _flush_pending(self, p: _Deferred) -> None:
+        """Shade the pixels each deferred draw still owns, one draw at a time."""
+        if not p.draws or p.yhi < p.ylo:
+            return
+        width = p.views.width
+        lo, hi = p.ylo * width, (p.yhi + 1) * width
+        region = self._owner[lo:hi]
+        touched = np.flatnonzero(region != _KEY_MAX)
+        keys = region.take(touched)
+        region.fill(_KEY_MAX)
+        touched += lo
+        top = (1 << _PRIM_BITS) - 1
+        draw = keys >> _PRIM_BITS
+        tri = keys & top
+        if len(p.draws) == 1:
+            self._shade_owned(p.draws[0], touched, tri)
+            return
+        counts = np.bincount(draw, minlength=len(p.draws))
+        order = np.argsort(draw.astype(np.int16) if len(p.draws) < 32768 else draw, kind="stable")
+        bounds = np.r_[0, counts.cumsum()].tolist()
+        for d, ctx in enumerate(p.draws):
+            s, e = bounds[d], bounds[d + 1]
+            if e > s:
+                sel = order[s:e]  # stable: each draw's pixels stay increasing
+                self._shade_owned(ctx, touched.take(sel), tri.take(sel))
+
+    def _shade_owned(self, ctx: _DrawContext, pix: np.ndarray, tri: np.ndarray) -> None:
+        """Colour of the pixels ``pix`` (sorted) owned by primitives ``tri`` of a deferred
+        draw: the immediate path's shading and colour write, depth left as it is."""
+        width = ctx.views.width
+        py, px = _split_sorted(pix, width)
+        if ctx.quads:
+            sc2 = self._scratch_for(width * ctx.views.target.height)
+            top = (1 << _PRIM_BITS) - 1
+            sc2[pix] = top - tri  # the "last" mode key: quads read the primitive from it
+            sc = sc2[: width * ctx.views.target.height].reshape(-1, width)
+            self._resolved_quads(ctx, "last", sc, int(px.min()), int(py[0]), int(px.max()),
+                                 int(py[-1]))  # fmt: skip
+            return
+        step = self.chunk
+        for s in range(0, tri.shape[0], step):
+            e = s + step
+            self._shade_resolved(ctx, tri[s:e], px[s:e], py[s:e], None, None, pix[s:e])
 
     def _scratch_for(self, size: int) -> np.ndarray:
         s = self._scratch
@@ -351,7 +486,7 @@ class SoftwareRenderer:
             ok = compare(ctx.call.state.depth_func, zq, db)
             if not ok.all():
                 scratch[touched[~ok]] = _KEY_MAX
-        if ctx.quads:
+        if ctx.quads and not ctx.defer:
             self._resolved_quads(ctx, mode, sc2, xlo, ylo, xhi, yhi)
             return
         if not with_z:
@@ -367,6 +502,10 @@ class SoftwareRenderer:
         scratch[touched] = _KEY_MAX
         low = keys & top
         tri = low if mode in ("less", "greater") else top - low
+        if ctx.defer:
+            if touched.shape[0]:
+                self._defer_winners(ctx, touched, tri, zq)
+            return
         # winners stay in pixel order (framebuffer locality)
         py, px = _split_sorted(touched, width)
         step = self.chunk
@@ -398,6 +537,10 @@ class SoftwareRenderer:
                 touched, keys, zq = touched[sel], keys[sel], zq[sel]
         low = keys & top
         tri = low if mode in ("less", "greater") else top - low
+        if ctx.defer:
+            if touched.shape[0]:
+                self._defer_winners(ctx, touched, tri, zq)
+            return
         py, px = _split_sorted(touched, width)
         step = self.chunk
         for s in range(0, tri.shape[0], step):
@@ -509,6 +652,10 @@ class SoftwareRenderer:
         ``pix``: the lanes' flat pixel indices when the caller has them (no quads: the lanes
         are exactly (px, py)), saving their recomputation."""
         traced = self.tracer is not None
+        state = ctx.call.state
+        if ctx.defer:  # a deferred draw at flush: colour only, its depth is written already
+            zq = _const("zq0", tri.shape[0], (), np.int64, 0)
+            state = ctx.color_state()
         batch = build_fragments(
             ctx.setup,
             ctx.win,
@@ -535,7 +682,7 @@ class SoftwareRenderer:
             pix += batch.px
         if zq is None:
             zq = quantize_depth(batch.z, ctx.views.target.depth_bits)
-        write_fragments(ctx.views, ctx.call.state, pix, zq, out.color, sel)
+        write_fragments(ctx.views, state, pix, zq, out.color, sel)
 
     def _draw_layers(self, ctx: _DrawContext) -> None:
         for cov in rasterize(ctx.setup, ctx.rect, self.chunk):
@@ -672,6 +819,8 @@ class _DrawContext:
         "frag_coord",
         "depth_on",
         "disjoint",
+        "defer",
+        "_color_state",
     )
 
     def __init__(
@@ -696,3 +845,36 @@ class _DrawContext:
         self.frag_coord = bool(getattr(call.executable, "uses_frag_coord", True))
         self.depth_on = bool(call.state.depth_test and views.has_depth)
         self.disjoint = disjoint_primitives(setup, win)
+        self.defer = False  # set when the draw's colour is deferred (SoftwareRenderer.flush)
+        self._color_state: FixedFunctionState | None = None
+
+    def color_state(self) -> FixedFunctionState:
+        """The draw's state without depth writes (a deferred draw's colour pass)."""
+        if self._color_state is None:
+            self._color_state = replace(self.call.state, depth_mask=False)
+        return self._color_state
+
+
+class _Deferred:
+    """Deferred colour of draws into one storage (SoftwareRenderer.flush): the draws that
+    own pixels of the owner image, in order, and the rows the image has claims in."""
+
+    __slots__ = ("views", "draws", "nbytes", "ylo", "yhi")
+
+    def __init__(self, views: TargetViews) -> None:
+        self.views = views
+        self.draws: list[_DrawContext] = []
+        self.nbytes = 0
+        self.ylo = views.target.height
+        self.yhi = -1
+
+    def holds(self, target: RenderTarget) -> bool:
+        """Whether ``target`` is the same storage (targets are rebuilt per call)."""
+        t = self.views.target
+        return (
+            target.color is t.color
+            and target.depth is t.depth
+            and target.stencil is t.stencil
+            and target.color_format == t.color_format
+            and target.depth_bits == t.depth_bits
+        )

@@ -74,6 +74,7 @@ class FramebufferAPI:
         if rb is None:
             self._error(E.INVALID_OPERATION, "renderbufferStorage: no renderbuffer bound")
             return
+        self._flush_renderer()  # deferred draws may target the old storage
         rb._internal_format, rb._width, rb._height = f, w, h
         rb._color = rb._depth = rb._stencil = None
         # WebGL 1.0 section 4.1: new storage reads as 0 (alpha-less formats read alpha 1).

@@ -320,6 +320,7 @@ class TextureAPI:
             data = self._unpack_view(pixels, w, h, f, ty, "texImage2D")
             if data is None:
                 return
+        self._flush_renderer()  # deferred draws may sample or render into the old image
         tex._faces[tex._face_index(t)][lvl] = TextureLevel(w, h, f, ty, data)
 
     def texSubImage2D(self: Any, target: int, level: int, xoffset: int, yoffset: int,
@@ -372,6 +373,7 @@ class TextureAPI:
             data = self._unpack_view(pixels, w, h, f, ty, "texSubImage2D")
             if data is None:
                 return
+        self._flush_renderer()  # written in place: deferred draws must see the old texels
         lv.data[y : y + h, x : x + w] = data
 
     # -- compressed textures (no compressed format is supported: WebGL 1.0 section 5.14.8) ----
@@ -454,6 +456,7 @@ class TextureAPI:
             self._error(E.INVALID_OPERATION, "copyTexImage2D: framebuffer lacks alpha")
             return
         data = F.quantize_rgba(rgba, ifmt, E.UNSIGNED_BYTE)
+        self._flush_renderer()
         tex._faces[tex._face_index(t)][lvl] = TextureLevel(w, h, ifmt, E.UNSIGNED_BYTE, data)
 
     def copyTexSubImage2D(self: Any, target: int, level: int, xoffset: int, yoffset: int,
@@ -484,6 +487,7 @@ class TextureAPI:
         if not self._copy_format_ok(lv.internal_format, color_format):
             self._error(E.INVALID_OPERATION, "copyTexSubImage2D: framebuffer lacks alpha")
             return
+        self._flush_renderer()
         lv.data[yo : yo + h, xo : xo + w] = F.quantize_rgba(rgba, lv.internal_format, lv.type)
 
     # -- mipmaps ------------------------------------------------------------------------------
@@ -508,6 +512,7 @@ class TextureAPI:
                 ):  # fmt: skip
                     self._error(E.INVALID_OPERATION, "generateMipmap: cube not complete")
                     return
+        self._flush_renderer()  # level 0 may hold deferred rendering
         for face in tex._faces:
             lv0 = face[0]
             for k in [k for k in face if k > 0]:

@@ -96,7 +96,8 @@ def _default_renderer() -> Renderer:
 
         return ClearOnlyRenderer()
     try:
-        return SoftwareRenderer()
+        # deferred colour: the context calls flush() before touching storage itself
+        return SoftwareRenderer(defer=True)
     except Exception as exc:  # noqa: BLE001 - never leak a broken pipeline out of the API
         from pywebgl.webgl.basic_renderer import ClearOnlyRenderer
 
@@ -183,6 +184,15 @@ class WebGLRenderingContext(
             self._renderer_impl = _default_renderer()
         return self._renderer_impl
 
+    def _flush_renderer(self) -> None:
+        """Let the renderer finish deferred work (``Renderer.flush``, optional) before the API
+        layer reads or changes storage itself: the drawing buffer for compositing, texture
+        images, renderbuffer storage."""
+        impl = self._renderer_impl
+        flush = getattr(impl, "flush", None) if impl is not None else None
+        if flush is not None:
+            flush()
+
     # -- canvas and drawing buffer -----------------------------------------------------------
     @property
     def canvas(self) -> Any:
@@ -198,6 +208,7 @@ class WebGLRenderingContext(
 
     def _resize_drawing_buffer(self, width: int, height: int) -> None:
         """Reallocate the drawing buffer (canvas resize); contents reset to initial values."""
+        self._flush_renderer()
         max_w, max_h = limits.MAX_VIEWPORT_DIMS
         self._width = max(0, min(int(width), max_w))
         self._height = max(0, min(int(height), max_h))
@@ -210,6 +221,7 @@ class WebGLRenderingContext(
 
     def _reset_drawing_buffer(self) -> None:
         """Clear the drawing buffer to its initial values ignoring all masks (WebGL 1.0 2.2)."""
+        self._flush_renderer()
         self._color[...] = 0
         if not self._attributes.alpha:
             self._color[..., 3] = 255
@@ -219,6 +231,7 @@ class WebGLRenderingContext(
             self._stencil[...] = 0
 
     def _drawing_buffer_color(self) -> np.ndarray:
+        self._flush_renderer()
         return self._color
 
     def _default_target(self) -> RenderTarget:
@@ -264,10 +277,12 @@ class WebGLRenderingContext(
         return None
 
     def finish(self) -> None:
-        """All work is executed synchronously; nothing to wait for."""
+        """Complete all deferred rendering (ES 2.0.25 section 5.1)."""
+        self._flush_renderer()
 
     def flush(self) -> None:
-        """All work is executed synchronously; nothing to flush."""
+        """Complete deferred rendering (pywebgl runs it at once; ES 2.0.25 section 5.1)."""
+        self._flush_renderer()
 
     # -- object helpers ------------------------------------------------------------------------
     def _new_id(self) -> int:
