@@ -19,7 +19,7 @@ there while staying vectorised (DESIGN.md "Rasterization and ordering"):
 
 **Deferred colour** (``defer=True``, what the WebGL context uses): a resolve-first draw with
 the colour mask all on (or all off) writes its depth at once but only *claims* its winning
-pixels in a frame-level owner image (draw, primitive); the colour of the pixels still owned
+pixels in a frame-level owner image (the draw's index); the colour of the pixels still owned
 at ``flush()`` is shaded once, by the draw that owns them.  A later draw that wins a pixel
 takes it over, so fragments hidden by later draws are never shaded (hidden-surface removal
 across draws, as tile-based GPUs do).  The result equals immediate execution because such
@@ -328,9 +328,10 @@ class SoftwareRenderer:
         return True
 
     def _defer_winners(self, ctx: _DrawContext, touched: np.ndarray, tri: np.ndarray,
-                       zq: np.ndarray | None) -> None:  # fmt: skip
+                       zq: np.ndarray | None, box: tuple | None = None) -> None:  # fmt: skip
         """A deferred draw's resolved winners (sorted flat pixels that pass every test):
-        write their depth now, claim their colour in the owner image."""
+        write their depth now, claim their colour in the owner image.  ``box``: the
+        (xlo, ylo, xhi, yhi) rectangle holding them, when the caller knows it."""
         views, state = ctx.views, ctx.call.state
         width = views.width
         bits = views.target.depth_bits
@@ -346,54 +347,50 @@ class SoftwareRenderer:
             p = self._pending = _Deferred(views)
             size = width * views.target.height
             if self._owner is None or self._owner.shape[0] < size:
-                self._owner = np.full(size, _KEY_MAX, dtype=np.int64)
+                self._owner = np.full(size, -1, dtype=np.int16)
         d = len(p.draws)
         p.draws.append(ctx)
-        p.nbytes += ctx.varyings.nbytes
-        owner = self._owner
-        owner[touched] = (touched.dtype.type(d) << _PRIM_BITS) | tri
+        ctx.claim = (touched, tri, box)
+        p.nbytes += ctx.varyings.nbytes + touched.nbytes + tri.nbytes
+        self._owner[touched] = d
         p.ylo = min(p.ylo, int(touched[0]) // width)
         p.yhi = max(p.yhi, int(touched[-1]) // width)
 
     def _flush_pending(self, p: _Deferred) -> None:
         """Shade the pixels each deferred draw still owns, one draw at a time."""
-        if not p.draws or p.yhi < p.ylo:
-            return
-        width = p.views.width
-        lo, hi = p.ylo * width, (p.yhi + 1) * width
-        region = self._owner[lo:hi]
-        touched = np.flatnonzero(region != _KEY_MAX)
-        keys = region.take(touched)
-        region.fill(_KEY_MAX)
-        touched += lo
-        top = (1 << _PRIM_BITS) - 1
-        draw = keys >> _PRIM_BITS
-        tri = keys & top
-        if len(p.draws) == 1:
-            self._shade_owned(p.draws[0], touched, tri)
-            return
-        counts = np.bincount(draw, minlength=len(p.draws))
-        order = np.argsort(draw.astype(np.int16) if len(p.draws) < 32768 else draw, kind="stable")
-        bounds = np.r_[0, counts.cumsum()].tolist()
+        owner = self._owner
+        last = len(p.draws) - 1
         for d, ctx in enumerate(p.draws):
-            s, e = bounds[d], bounds[d + 1]
-            if e > s:
-                sel = order[s:e]  # stable: each draw's pixels stay increasing
-                self._shade_owned(ctx, touched.take(sel), tri.take(sel))
+            pix, tri, box = ctx.claim
+            ctx.claim = None
+            if d < last:  # later draws may have taken pixels over
+                still = owner.take(pix) == d
+                if not still.all():
+                    sel = np.flatnonzero(still)
+                    if sel.shape[0] == 0:
+                        continue
+                    pix, tri = pix.take(sel), tri.take(sel)
+            self._shade_owned(ctx, pix, tri, box)
+        width = p.views.width
+        owner[p.ylo * width : (p.yhi + 1) * width] = -1
 
-    def _shade_owned(self, ctx: _DrawContext, pix: np.ndarray, tri: np.ndarray) -> None:
+    def _shade_owned(self, ctx: _DrawContext, pix: np.ndarray, tri: np.ndarray,
+                     box: tuple | None) -> None:  # fmt: skip
         """Colour of the pixels ``pix`` (sorted) owned by primitives ``tri`` of a deferred
         draw: the immediate path's shading and colour write, depth left as it is."""
         width = ctx.views.width
-        py, px = _split_sorted(pix, width)
+        height = ctx.views.target.height
         if ctx.quads:
-            sc2 = self._scratch_for(width * ctx.views.target.height)
+            sc2 = self._scratch_for(width * height)
             top = (1 << _PRIM_BITS) - 1
             sc2[pix] = top - tri  # the "last" mode key: quads read the primitive from it
-            sc = sc2[: width * ctx.views.target.height].reshape(-1, width)
-            self._resolved_quads(ctx, "last", sc, int(px.min()), int(py[0]), int(px.max()),
-                                 int(py[-1]))  # fmt: skip
+            if box is None:
+                py, px = _split_sorted(pix, width)
+                box = (int(px.min()), int(py[0]), int(px.max()), int(py[-1]))
+            sc = sc2[: width * height].reshape(height, width)
+            self._resolved_quads(ctx, "last", sc, *box)
             return
+        py, px = _split_sorted(pix, width)
         step = self.chunk
         for s in range(0, tri.shape[0], step):
             e = s + step
@@ -504,7 +501,7 @@ class SoftwareRenderer:
         tri = low if mode in ("less", "greater") else top - low
         if ctx.defer:
             if touched.shape[0]:
-                self._defer_winners(ctx, touched, tri, zq)
+                self._defer_winners(ctx, touched, tri, zq, (xlo, ylo, xhi, yhi))
             return
         # winners stay in pixel order (framebuffer locality)
         py, px = _split_sorted(touched, width)
@@ -820,6 +817,7 @@ class _DrawContext:
         "depth_on",
         "disjoint",
         "defer",
+        "claim",
         "_color_state",
     )
 
@@ -846,6 +844,7 @@ class _DrawContext:
         self.depth_on = bool(call.state.depth_test and views.has_depth)
         self.disjoint = disjoint_primitives(setup, win)
         self.defer = False  # set when the draw's colour is deferred (SoftwareRenderer.flush)
+        self.claim: tuple | None = None  # its winners (pixels, primitives, box) until flush
         self._color_state: FixedFunctionState | None = None
 
     def color_state(self) -> FixedFunctionState:
@@ -857,7 +856,8 @@ class _DrawContext:
 
 class _Deferred:
     """Deferred colour of draws into one storage (SoftwareRenderer.flush): the draws that
-    own pixels of the owner image, in order, and the rows the image has claims in."""
+    claimed pixels, in order (the owner image holds, per pixel, the index of the last one),
+    the bytes they hold and the rows of the owner image they claimed."""
 
     __slots__ = ("views", "draws", "nbytes", "ylo", "yhi")
 
