@@ -327,17 +327,27 @@ class SoftwareRenderer:
             self.flush()
         return True
 
-    def _defer_winners(self, ctx: _DrawContext, touched: np.ndarray, tri: np.ndarray,
-                       zq: np.ndarray | None, box: tuple | None = None) -> None:  # fmt: skip
-        """A deferred draw's resolved winners (sorted flat pixels that pass every test):
-        write their depth now, claim their colour in the owner image.  ``box``: the
-        (xlo, ylo, xhi, yhi) rectangle holding them, when the caller knows it."""
+    def _defer_winners(
+        self,
+        ctx: _DrawContext,
+        touched: np.ndarray,
+        tri: np.ndarray,
+        zq: np.ndarray | None,
+        box: tuple | None = None,
+        px: np.ndarray | None = None,
+        py: np.ndarray | None = None,
+    ) -> None:
+        """A deferred draw's resolved winners (distinct flat pixels that pass every test;
+        sorted unless their coordinates ``px``/``py`` are given): write their depth now,
+        claim their colour in the owner image.  ``box``: the (xlo, ylo, xhi, yhi)
+        rectangle holding them, when the caller knows it."""
         views, state = ctx.views, ctx.call.state
         width = views.width
         bits = views.target.depth_bits
         if state.depth_test and views.has_depth and state.depth_mask:
             if zq is None:
-                py, px = _split_sorted(touched, width)
+                if px is None:
+                    py, px = _split_sorted(touched, width)
                 zq = quantize_depth(plane_z(ctx.setup, tri, px, py), bits)
             views.set_depth(touched, depth_from_keys(zq, bits))
         if not any(state.color_mask):
@@ -350,18 +360,22 @@ class SoftwareRenderer:
                 self._owner = np.full(size, -1, dtype=np.int16)
         d = len(p.draws)
         p.draws.append(ctx)
-        ctx.claim = (touched, tri, box)
-        p.nbytes += ctx.varyings.nbytes + touched.nbytes + tri.nbytes
+        ctx.claim = (touched, tri, box, px, py)
+        p.nbytes += ctx.varyings.nbytes + 4 * touched.nbytes
         self._owner[touched] = d
-        p.ylo = min(p.ylo, int(touched[0]) // width)
-        p.yhi = max(p.yhi, int(touched[-1]) // width)
+        if py is None:
+            p.ylo = min(p.ylo, int(touched[0]) // width)
+            p.yhi = max(p.yhi, int(touched[-1]) // width)
+        else:
+            p.ylo = min(p.ylo, int(py.min()))
+            p.yhi = max(p.yhi, int(py.max()))
 
     def _flush_pending(self, p: _Deferred) -> None:
         """Shade the pixels each deferred draw still owns, one draw at a time."""
         owner = self._owner
         last = len(p.draws) - 1
         for d, ctx in enumerate(p.draws):
-            pix, tri, box = ctx.claim
+            pix, tri, box, px, py = ctx.claim
             ctx.claim = None
             if d < last:  # later draws may have taken pixels over
                 still = owner.take(pix) == d
@@ -370,27 +384,31 @@ class SoftwareRenderer:
                     if sel.shape[0] == 0:
                         continue
                     pix, tri = pix.take(sel), tri.take(sel)
-            self._shade_owned(ctx, pix, tri, box)
+                    if px is not None:
+                        px, py = px.take(sel), py.take(sel)
+            self._shade_owned(ctx, pix, tri, box, px, py)
         width = p.views.width
         owner[p.ylo * width : (p.yhi + 1) * width] = -1
 
     def _shade_owned(self, ctx: _DrawContext, pix: np.ndarray, tri: np.ndarray,
-                     box: tuple | None) -> None:  # fmt: skip
-        """Colour of the pixels ``pix`` (sorted) owned by primitives ``tri`` of a deferred
-        draw: the immediate path's shading and colour write, depth left as it is."""
+                     box: tuple | None, px: np.ndarray | None,
+                     py: np.ndarray | None) -> None:  # fmt: skip
+        """Colour of the pixels ``pix`` owned by primitives ``tri`` of a deferred draw (see
+        ``_defer_winners``): the immediate path's shading and colour write, depth left as
+        it is."""
         width = ctx.views.width
         height = ctx.views.target.height
+        if px is None:
+            py, px = _split_sorted(pix, width)
         if ctx.quads:
             sc2 = self._scratch_for(width * height)
             top = (1 << _PRIM_BITS) - 1
             sc2[pix] = top - tri  # the "last" mode key: quads read the primitive from it
             if box is None:
-                py, px = _split_sorted(pix, width)
-                box = (int(px.min()), int(py[0]), int(px.max()), int(py[-1]))
+                box = (int(px.min()), int(py.min()), int(px.max()), int(py.max()))
             sc = sc2[: width * height].reshape(height, width)
             self._resolved_quads(ctx, "last", sc, *box)
             return
-        py, px = _split_sorted(pix, width)
         step = self.chunk
         for s in range(0, tri.shape[0], step):
             e = s + step
@@ -414,13 +432,21 @@ class SoftwareRenderer:
         bbox = setup.bbox
         track = bbox is None  # lines: the reached rectangle comes from the fragments
         ylo, yhi, xlo, xhi = height, -1, width, -1
-        # disjoint primitives, no quads, pixels rasterized in increasing order: the fragments
-        # are the winners, in the pixel order the scratch scan would give (no scatter/scan)
+        # disjoint primitives and no quads: every fragment is its pixel's winner, so the
+        # fragments go straight to the depth test and shading (no scatter/scan); lane order
+        # does not matter (lanes are shaded independently and land on distinct pixels)
         direct = ctx.disjoint and not ctx.quads and mode != "last_passing"
-        d_pix, d_key = [], []
+        parts: list[tuple] = []
         for cov in rasterize(setup, ctx.rect, max(self.chunk, 65536)):
             pix = cov.py * width + cov.px
             tri = cov.tri
+            if direct:
+                zq = None
+                if mode != "last":
+                    zq = quantize_depth(plane_z(setup, tri, cov.px, cov.py), bits)
+                parts.append((pix, tri, cov.px, cov.py, zq))
+                total += pix.shape[0]
+                continue
             if mode in ("last", "last_passing"):
                 if mode == "last_passing":
                     zq = quantize_depth(plane_z(setup, tri, cov.px, cov.py), bits)
@@ -436,16 +462,7 @@ class SoftwareRenderer:
                 key = (zq << _PRIM_BITS) | order
             if pix.shape[0] == 0:
                 continue
-            if direct:
-                if (d_pix and d_pix[-1][-1] >= pix[0]) or not (pix[1:] > pix[:-1]).all():
-                    direct = False  # not in pixel order: through the scratch image
-                    for p_, k_ in zip(d_pix, d_key, strict=True):
-                        scratch[p_] = k_
-                    scratch[pix] = key
-                else:
-                    d_pix.append(pix)
-                    d_key.append(key)
-            elif ctx.disjoint:  # no pixel is covered twice: the key is the winner
+            if ctx.disjoint:  # no pixel is covered twice: the key is the winner
                 scratch[pix] = key
             else:
                 np.minimum.at(scratch, pix, key)
@@ -459,7 +476,7 @@ class SoftwareRenderer:
         if total == 0:
             return
         if direct:
-            self._resolved_direct(ctx, mode, d_pix, d_key)
+            self._resolved_direct(ctx, mode, parts)
             return
         if not track:  # the union of the (clipped) bounding boxes holds every fragment
             live = (bbox[:, 2] >= bbox[:, 0]) & (bbox[:, 3] >= bbox[:, 1])
@@ -513,38 +530,32 @@ class SoftwareRenderer:
                 touched[s:e],
             )
 
-    def _resolved_direct(self, ctx: _DrawContext, mode: str, d_pix: list, d_key: list) -> None:
-        """``_draw_resolved`` without the scratch image: every fragment is its pixel's winner
-        and ``d_pix`` is strictly increasing, exactly the scan's ``touched`` and ``keys``."""
-        touched = d_pix[0] if len(d_pix) == 1 else np.concatenate(d_pix)
-        keys = d_key[0] if len(d_key) == 1 else np.concatenate(d_key)
+    def _resolved_direct(self, ctx: _DrawContext, mode: str, parts: list[tuple]) -> None:
+        """``_draw_resolved`` without the scratch image: every fragment is its pixel's winner.
+        ``parts``: per rasterizer chunk (pix, tri, px, py, zq or None)."""
+        if len(parts) == 1:
+            pix, tri, px, py, zq = parts[0]
+        else:
+            pix, tri, px, py = (np.concatenate([q[k] for q in parts]) for k in range(4))
+            zq = None if parts[0][4] is None else np.concatenate([q[4] for q in parts])
         views = ctx.views
-        width = views.width
-        top = (1 << _PRIM_BITS) - 1
-        zq = None
-        if mode != "last":
+        if zq is not None:
             bits = views.target.depth_bits
-            zq = keys >> _PRIM_BITS
-            if mode in ("greater", "gequal"):
-                zq = depth_key_max(bits) - zq
-            db = stored_depth_keys(views.get_depth(touched), bits)
+            db = stored_depth_keys(views.get_depth(pix), bits)
             ok = compare(ctx.call.state.depth_func, zq, db)
             if not ok.all():
                 sel = np.flatnonzero(ok)
-                touched, keys, zq = touched[sel], keys[sel], zq[sel]
-        low = keys & top
-        tri = low if mode in ("less", "greater") else top - low
+                if sel.shape[0] == 0:
+                    return
+                pix, tri, px, py, zq = (a.take(sel) for a in (pix, tri, px, py, zq))
         if ctx.defer:
-            if touched.shape[0]:
-                self._defer_winners(ctx, touched, tri, zq)
+            self._defer_winners(ctx, pix, tri, zq, None, px, py)
             return
-        py, px = _split_sorted(touched, width)
         step = self.chunk
         for s in range(0, tri.shape[0], step):
             e = s + step
             self._shade_resolved(
-                ctx, tri[s:e], px[s:e], py[s:e], None, None if zq is None else zq[s:e],
-                touched[s:e],
+                ctx, tri[s:e], px[s:e], py[s:e], None, None if zq is None else zq[s:e], pix[s:e]
             )
 
     def _resolved_quads(self, ctx: _DrawContext, mode: str, sc2: np.ndarray, xlo, ylo, xhi, yhi):
