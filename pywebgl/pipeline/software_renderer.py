@@ -398,17 +398,19 @@ class SoftwareRenderer:
         it is."""
         width = ctx.views.width
         height = ctx.views.target.height
-        if px is None:
-            py, px = _split_sorted(pix, width)
         if ctx.quads:
             sc2 = self._scratch_for(width * height)
             top = (1 << _PRIM_BITS) - 1
             sc2[pix] = top - tri  # the "last" mode key: quads read the primitive from it
             if box is None:
+                if px is None:
+                    py, px = _split_sorted(pix, width)
                 box = (int(px.min()), int(py.min()), int(px.max()), int(py.max()))
             sc = sc2[: width * height].reshape(height, width)
             self._resolved_quads(ctx, "last", sc, *box)
             return
+        if px is None:
+            py, px = _split_sorted(pix, width)
         step = self.chunk
         for s in range(0, tri.shape[0], step):
             e = s + step
