@@ -404,9 +404,12 @@ class ProgramAPI:
         block = values[: k * elem]
         if cat == "bool":
             block = (block != 0).astype(np.int32)
-        new = old.copy()
-        new[location._index : location._index + k] = block.reshape((k, *shape)).astype(old.dtype)
-        cur._uniform_values[slot.base_name] = new
+        if k == old.shape[0]:  # the whole uniform (a non-array, the common case): no merge
+            new = block.reshape(old.shape).astype(old.dtype)
+        else:
+            new = old.copy()
+            new[location._index : location._index + k] = block.reshape((k, *shape))
+        cur._uniform_values[slot.base_name] = new  # copy-on-write: draw snapshots keep theirs
 
     def _uf(self: Any, location: Any, n: int, *xs: Any) -> None:
         vals = np.array([V.to_float(x) for x in xs], dtype=np.float32)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import copy
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -153,10 +154,19 @@ class ProgramState:
     current: WebGLProgram | None = None
 
 
+def _shallow(obj: Any) -> Any:
+    """``copy.copy`` of a plain dataclass instance without the pickle protocol (~10x faster;
+    one snapshot per draw call)."""
+    dup = object.__new__(type(obj))
+    dup.__dict__.update(obj.__dict__)
+    return dup
+
+
 def snapshot_fixed(state: FixedFunctionState) -> FixedFunctionState:
-    """An independent copy of the fixed-function state for one draw call."""
-    snap = copy.copy(state)
-    snap.scissor = copy.copy(state.scissor)
-    snap.stencil_front = copy.copy(state.stencil_front)
-    snap.stencil_back = copy.copy(state.stencil_back)
+    """An independent copy of the fixed-function state for one draw call (its fields are
+    immutable values apart from the three nested records, copied too)."""
+    snap = _shallow(state)
+    snap.scissor = _shallow(state.scissor)
+    snap.stencil_front = _shallow(state.stencil_front)
+    snap.stencil_back = _shallow(state.stencil_back)
     return snap

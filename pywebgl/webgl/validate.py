@@ -70,11 +70,15 @@ def to_int(value: Any, what: str = "argument") -> int:
     truncated towards zero and wrapped modulo 2**32, NaN and infinities become 0.  So
     ``0xFFFFFFFF`` arrives as -1 (INVALID_VALUE for a count) exactly as in a browser; a
     non-number raises TypeError."""
+    if type(value) is int and -0x80000000 <= value <= 0x7FFFFFFF:  # the common case, exact
+        return value
     return _wrap32(to_intptr(value, what))
 
 
 def to_intptr(value: Any, what: str = "argument") -> int:
     """A GLintptr/GLsizeiptr argument (WebIDL ``long long``): truncated, not wrapped."""
+    if type(value) is int:
+        return value
     if isinstance(value, (bool, np.bool_)):
         return int(value)
     if isinstance(value, (int, np.integer)):
@@ -106,6 +110,8 @@ def _wrap32(v: int) -> int:
 
 
 def to_float(value: Any, what: str = "argument") -> float:
+    if type(value) is float:
+        return value
     if isinstance(value, (bool, int, float, np.integer, np.floating, np.bool_)):
         return float(value)
     if isinstance(value, np.ndarray) and value.ndim == 0:
