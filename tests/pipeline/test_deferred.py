@@ -240,3 +240,97 @@ def test_deferral_skips_hidden_layers():
     assert shaded_i == 5 * shaded_d  # only the front layer was shaded
     # the front layer's colour: vUV = (0.8, 0.2), blue 0.4
     assert tuple(img_d[5, 5][:3]) == (204, 51, 102)
+
+
+def _flat_scene(defer: bool, size: int = 16, **attrs):
+    renderer = SoftwareRenderer(defer=defer)
+    canvas = Canvas(size, size)
+    gl = canvas.getContext("webgl", attrs or None, renderer=renderer)
+    gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer())
+    quad = np.array([[-1, -1, 0, 0, 0], [1, -1, 0, 1, 0], [-1, 1, 0, 0, 1], [1, 1, 0, 1, 1]],
+                    np.float32)  # fmt: skip
+    gl.bufferData(gl.ARRAY_BUFFER, quad, gl.STATIC_DRAW)
+    gl.enableVertexAttribArray(0)
+    gl.enableVertexAttribArray(1)
+    gl.vertexAttribPointer(0, 3, gl.FLOAT, False, 20, 0)
+    gl.vertexAttribPointer(1, 2, gl.FLOAT, False, 20, 12)
+    return canvas, gl, renderer
+
+
+def test_texture_update_after_a_pending_draw_that_samples_it():
+    """texSubImage2D changes texels in place: the pending draw must see the old ones."""
+    canvas, gl, renderer = _flat_scene(True)
+    prog = _program(gl, FS_TEX)
+    gl.useProgram(prog)
+    gl.uniform4f(gl.getUniformLocation(prog, "uColor"), 0, 0, 0, 1)
+    tex = gl.createTexture()
+    gl.bindTexture(gl.TEXTURE_2D, tex)
+    red = np.zeros((4, 4, 4), np.uint8)
+    red[..., 0] = red[..., 3] = 255
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, 4, 4, 0, gl.RGBA, gl.UNSIGNED_BYTE, red)
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST)
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+    assert renderer._pending is not None  # deferred
+    green = np.zeros((4, 4, 4), np.uint8)
+    green[..., 1] = green[..., 3] = 255
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, 4, 4, gl.RGBA, gl.UNSIGNED_BYTE, green)
+    assert renderer._pending is None  # the upload flushed it first
+    px = gl.readPixels(8, 8, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE)[0, 0]
+    assert tuple(px) == (round(0.7 * 255), 0, 0, 255)
+
+
+def test_render_to_texture_then_sample_it_flushes_in_order():
+    """Draws into an FBO texture stay pending until the canvas draw that samples it."""
+    results = []
+    for defer in (True, False):
+        canvas, gl, renderer = _flat_scene(defer)
+        flat, textured = _program(gl, FS_FLAT), _program(gl, FS_TEX)
+        rtt = gl.createTexture()
+        gl.bindTexture(gl.TEXTURE_2D, rtt)
+        gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, 8, 8, 0, gl.RGBA, gl.UNSIGNED_BYTE, None)
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST)
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST)
+        fbo = gl.createFramebuffer()
+        gl.bindFramebuffer(gl.FRAMEBUFFER, fbo)
+        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, rtt, 0)
+        gl.viewport(0, 0, 8, 8)
+        gl.useProgram(flat)
+        gl.uniform4f(gl.getUniformLocation(flat, "uColor"), 0, 0, 0.5, 1)
+        gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+        gl.bindFramebuffer(gl.FRAMEBUFFER, None)
+        gl.viewport(0, 0, 16, 16)
+        gl.useProgram(textured)
+        gl.uniform4f(gl.getUniformLocation(textured, "uColor"), 1, 1, 1, 1)
+        gl.uniform1i(gl.getUniformLocation(textured, "uTex"), 0)
+        gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+        results.append(canvas.to_array())
+    assert np.array_equal(results[0], results[1])
+    assert results[0][..., 2].max() > 100  # the texture's blue reached the canvas
+
+
+def test_present_without_preserve_shows_the_deferred_frame():
+    """preserveDrawingBuffer false: compositing flushes, shows the frame, then clears."""
+    canvas, gl, renderer = _flat_scene(True, preserveDrawingBuffer=False)
+    prog = _program(gl, FS_FLAT)
+    gl.useProgram(prog)
+    gl.uniform4f(gl.getUniformLocation(prog, "uColor"), 0, 0, 1, 1)
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+    canvas.present()
+    shown = canvas.to_array()
+    assert tuple(shown[8, 4][2:]) == (255, 255)  # inside the quad (w = 1 + x/4 in VS)
+    assert (shown[..., 2] == 255).sum() > 128
+    after = gl.readPixels(0, 0, 16, 16, gl.RGBA, gl.UNSIGNED_BYTE)
+    assert not after.any()  # the drawing buffer was cleared after compositing
+
+
+def test_finish_and_flush_complete_deferred_work():
+    canvas, gl, renderer = _flat_scene(True)
+    prog = _program(gl, FS_FLAT)
+    gl.useProgram(prog)
+    gl.uniform4f(gl.getUniformLocation(prog, "uColor"), 0, 0, 1, 1)
+    for call in (gl.flush, gl.finish):
+        gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+        assert renderer._pending is not None
+        call()
+        assert renderer._pending is None
+        assert int(gl._color[..., 2].min()) == 255  # storage itself holds the colour
