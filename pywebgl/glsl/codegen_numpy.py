@@ -282,10 +282,13 @@ def _vec(kind: str, n: int, *args: np.ndarray) -> np.ndarray:
         w = min(p.shape[1], n - c)
         if w <= 0:
             break
-        # column by column: long strided copies beat one (k, w) copy with a w-element
-        # inner loop (same values)
-        for j in range(w):
-            out[:, c + j] = p[:, j]
+        if k < _VOP_MIN_LANES:  # few lanes (uniform values): one copy per part
+            out[:, c:c + w] = p[:, :w]
+        else:
+            # column by column: long strided copies beat one (k, w) copy with a w-element
+            # inner loop (same values)
+            for j in range(w):
+                out[:, c + j] = p[:, j]
         c += w
     return out
 
@@ -381,9 +384,14 @@ class _NullSampler:
 NULL_SAMPLER = _NullSampler()
 
 
+_UDTYPES = {name: np.dtype(name) for name in ("float32", "int32", "bool")}
+
+
 def _uload(u: dict, key: str, dtype: str, shape: tuple, array: int | None) -> np.ndarray:
     want = (array or 1,) + shape
     v = u.get(key)
+    if type(v) is np.ndarray and v.dtype is _UDTYPES.get(dtype) and v.shape == want:
+        return v[None] if array is not None else v[0:1]  # the common case, as below
     if v is None:
         v = np.zeros(want, dtype=np.bool_ if dtype == "bool" else dtype)
     else:

@@ -202,6 +202,43 @@ def _fresh(v: np.ndarray, n: int, tail: tuple[int, ...]) -> np.ndarray:
     return out
 
 
+_GENERIC_DEFAULT = np.array([[0, 0, 0, 1]], dtype=F32)
+_GENERIC_DEFAULT.flags.writeable = False
+
+
+def _made_by_kernel(v: np.ndarray, shape: tuple[int, ...], inputs: dict) -> bool:
+    """Whether lane array ``v`` is a C-contiguous float32 array of ``shape`` that the kernel
+    created in this call (so the caller may own it without a copy): it owns its data and is
+    none of the input arrays.  With one lane the answer is no: lane-1 constants of the
+    kernel's pool own their data too.  (C order: the pipeline views rows as words.)"""
+    return (v.shape == shape and shape[0] > 1 and v.dtype == F32 and v.flags.owndata
+            and v.flags.c_contiguous and not any(v is b for b in inputs.values()))
+
+
+_KEPT = np.ones(0, dtype=bool)
+
+
+def _all_kept(m: int) -> np.ndarray:
+    """A read-only all-True (m,) array (a view of one shared buffer: no discard, the common
+    case, costs no allocation)."""
+    global _KEPT
+    if _KEPT.shape[0] < m:
+        _KEPT = np.ones(max(m, 2 * _KEPT.shape[0], 1024), dtype=bool)
+        _KEPT.flags.writeable = False
+    return _KEPT[:m]
+
+
+def _color_lanes(v: np.ndarray, m: int, inputs: dict[str, np.ndarray]) -> np.ndarray:
+    """The fragment colour as ``(m, 4)`` float32 lanes without a copy where none is needed:
+    an array the kernel made in this call is returned as is, a lane-1 (uniform) colour as a
+    read-only broadcast view; anything else (a view of an input) is copied."""
+    if _made_by_kernel(v, (m, 4), inputs):
+        return v
+    if v.ndim == 2 and v.shape == (1, 4):
+        return np.broadcast_to(v if v.dtype == F32 else v.astype(F32), (m, 4))
+    return _fresh(v, m, (4,))
+
+
 class ProgramExecutable:
     """``interface.Executable`` over the two generated kernels."""
 
@@ -223,6 +260,16 @@ class ProgramExecutable:
         self.uses_front_facing = "gl_FrontFacing" in used
         self.uses_point_coord = "gl_PointCoord" in used
         self.may_discard = bool(fs_unit.may_discard)
+        self._attr_plan = [(name, loc, t.size, bool(t.is_matrix)) for name, t, loc in attrs]
+        self._attr_types = {name: t for name, t, _ in attrs}
+        # (name, first column, end column, per-lane shape) of each fragment-shader varying
+        self._fs_slots: list[tuple[str, int, int, tuple[int, ...]]] = []
+        for slot in varyings:
+            t = fs_types[slot.name]
+            e = t.element()
+            shape: tuple[int, ...] = ((t.array,) if t.array is not None else ())
+            shape += (e.size, e.size) if e.is_matrix else ((e.size,) if e.size > 1 else ())
+            self._fs_slots.append((slot.name, slot.offset, slot.offset + slot.components, shape))
 
     @staticmethod
     def _attr_value(t: Type, loc: int, attributes: dict[int, np.ndarray], n: int) -> np.ndarray:
@@ -244,12 +291,28 @@ class ProgramExecutable:
             return VertexOutput(np.zeros((0, 4), F32),
                                 np.zeros(0, F32) if self.writes_point_size else None,
                                 np.zeros((0, self.width), F32))
-        A = {name: self._attr_value(t, loc, attributes, n) for name, t, loc in self.attrs}
+        A = {}
+        for name, loc, size, matrix in self._attr_plan:
+            if matrix:
+                A[name] = self._attr_value(self._attr_types[name], loc, attributes, n)
+                continue
+            a = attributes.get(loc)
+            if a is None:
+                a = np.broadcast_to(_GENERIC_DEFAULT, (n, 4))
+            elif not (isinstance(a, np.ndarray) and a.dtype == F32):
+                a = np.asarray(a, dtype=F32)
+            A[name] = a[:, 0] if size == 1 else a[:, :size]  # (as _attr_value)
         with np.errstate(all="ignore"):
             out = self.vs_kernel.fn(n, A, uniforms, samplers, {}, {}, False)
         # fresh arrays: the kernel's result may be a view of an input (gl_Position = a)
-        pos = _fresh(out["position"], n, (4,))
-        ps = _fresh(out["point_size"], n, ()) if self.writes_point_size else None
+        pos = out["position"]
+        if not _made_by_kernel(pos, (n, 4), A):
+            pos = _fresh(pos, n, (4,))
+        ps = None
+        if self.writes_point_size:
+            ps = out["point_size"]
+            if not _made_by_kernel(ps, (n,), A):
+                ps = _fresh(ps, n, ())
         block = np.empty((n, self.width), dtype=F32)
         vals = out["varyings"]
         for slot in self.varyings:
@@ -266,23 +329,19 @@ class ProgramExecutable:
         if m <= 0:
             return FragmentOutput(np.zeros((0, 4), F32), np.zeros(0, bool))
         V: dict[str, np.ndarray] = {}
-        for slot in self.varyings:
-            t = self.fs_types[slot.name]
-            blk = varyings[:, slot.offset:slot.offset + slot.components]
-            e = t.element()
-            shape: tuple[int, ...] = ((t.array,) if t.array is not None else ())
-            shape += (e.size, e.size) if e.is_matrix else ((e.size,) if e.size > 1 else ())
-            V[slot.name] = np.asarray(blk, dtype=F32).reshape((m,) + shape)
+        varyings = np.asarray(varyings, dtype=F32)
+        for name, lo, hi, shape in self._fs_slots:
+            V[name] = varyings[:, lo:hi].reshape((m,) + shape)
         pc = point_coord if point_coord is not None else np.zeros((1, 2), dtype=F32)
         B = {"gl_FragCoord": np.asarray(frag_coord, dtype=F32),
              "gl_FrontFacing": np.asarray(front_facing, dtype=bool),
              "gl_PointCoord": np.asarray(pc, dtype=F32)}
         with np.errstate(all="ignore"):
             out = self.fs_kernel.fn(m, {}, uniforms, samplers, V, B, bool(quads))
-        color = _fresh(out["color"], m, (4,))
+        color = _color_lanes(out["color"], m, B)
         d = out["discard"]
         if d is False:
-            kept = np.ones(m, dtype=bool)
+            kept = _all_kept(m)
         elif d is None:
             kept = np.zeros(m, dtype=bool)
         else:

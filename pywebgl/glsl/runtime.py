@@ -543,11 +543,15 @@ def _is_uniform(v: np.ndarray) -> bool:
     return v.ndim == 0 or v.shape[0] == 0 or v.strides[0] == 0
 
 
-def _quad_diff(v: Any, axis: int) -> np.ndarray:
+def _quad_diff(v: Any, axis: int, planes: bool = False) -> np.ndarray:
     """Coarse derivatives, one value per 2x2 quad, as SwiftShader (Chromium's WebGL) computes
     them: axis 2 -> right minus left in the quad's lower row (dFdx), axis 1 -> upper minus
     lower row in its left column (dFdy), stored in all four lanes.  GLSL ES 1.00 (OES_standard_
-    derivatives) leaves the choice between this and per-row/column "fine" differences open."""
+    derivatives) leaves the choice between this and per-row/column "fine" differences open.
+
+    ``planes``: a vector result may be channel-major (an ``(n, N)`` view of an ``(N, n)``
+    array), for callers that only read its columns (texture lookups).  Shader-visible values
+    stay C-ordered: NumPy's reduction order (``einsum``) can depend on the layout."""
     v = _f(v)
     n = v.shape[0] if v.ndim else 0
     if _is_uniform(v) or n % 4:
@@ -555,24 +559,53 @@ def _quad_diff(v: Any, axis: int) -> np.ndarray:
         # when the pipeline says derivatives do not matter.
         return np.zeros(v.shape, dtype=F32)
     # Lanes 4q .. 4q+3 of quad q are (x0,y0) (x1,y0) (x0,y1) (x1,y1): the neighbour is lane
-    # 4q+1 for dFdx, 4q+2 for dFdy.  The four copies are written per component (long strided
-    # passes) instead of broadcasting into short (quad, 2, 2, N) inner loops.
+    # 4q+1 for dFdx, 4q+2 for dFdy.  The difference of each component is computed once per
+    # quad and copied into the quad's four lanes by four strided passes (cheaper than
+    # np.repeat or a broadcast into short (quad, 4) inner loops).
     k = 1 if axis == 2 else 2
     with _quiet():
         if v.ndim == 1:
-            r = v.reshape(n // 4, 4)
-            return np.repeat(np.subtract(r[:, k], r[:, 0]), 4)
-        if v.ndim == 2 and v.shape[1] <= 3:
-            r = v.reshape(n // 4, 4, v.shape[1])
-            out = np.empty(r.shape, dtype=F32)
-            for c in range(v.shape[1]):
-                out[:, :, c] = np.subtract(r[:, k, c], r[:, 0, c])[:, None]
-            return out.reshape(v.shape)
+            out = np.empty(n, dtype=F32)
+            _spread4(np.subtract(v[k::4], v[0::4]), out.reshape(-1, 4))
+            return out
+        if v.ndim == 2 and v.shape[1] <= 4:
+            w = v.shape[1]
+            if planes:
+                res = np.empty((w, n), dtype=F32)
+                dst = [res[c].reshape(-1, 4) for c in range(w)]
+                res = res.T
+            else:
+                res = np.empty((n, w), dtype=F32)
+                q = res.reshape(-1, 4, w)
+                dst = [q[:, :, c] for c in range(w)]
+            for c in range(w):
+                col = v[:, c]
+                _spread4(np.subtract(col[k::4], col[0::4]), dst[c])
+            return res
         r = v.reshape(n // 4, 4, *v.shape[1:])
         d = np.subtract(r[:, k], r[:, 0])
         out = np.empty(r.shape, dtype=F32)
         out[:] = d[:, None]
     return out.reshape(v.shape)
+
+
+def _quad_delta(v: np.ndarray, axis: int) -> np.ndarray:
+    """``_quad_diff`` of a lane vector (n, N), n % 4 == 0, one row per quad: (n/4, N)
+    (a view of channel-major planes)."""
+    k = 1 if axis == 2 else 2
+    n, w = v.shape
+    planes = np.empty((w, n // 4), dtype=F32)
+    with _quiet():
+        for c in range(w):
+            col = v[:, c]
+            np.subtract(col[k::4], col[0::4], out=planes[c])
+    return planes.T
+
+
+def _spread4(d: np.ndarray, o: np.ndarray) -> None:
+    """``o[q, j] = d[q]`` for the four columns j of ``o`` (quads x lanes)."""
+    for j in range(4):
+        o[:, j] = d
 
 
 def dfdx(v: Any) -> np.ndarray:
@@ -605,12 +638,15 @@ def _lanes(a: np.ndarray, n: int) -> np.ndarray:
 def _coords(coord: Any) -> np.ndarray:
     c = _f(coord)
     if c.ndim == 2 and 1 < c.shape[1] <= 4 and not c.flags.c_contiguous:
-        # A column slice of the packed varyings: copying column by column is ~2x faster than
-        # one (n, N) copy with an N-element inner loop.
-        out = np.empty(c.shape, dtype=F32)
+        # A column slice of the packed varyings: copied column by column into channel-major
+        # planes (an (n, N) view of an (N, n) array), ~2x faster than one (n, N) copy with an
+        # N-element inner loop; samplers and derivatives read the columns contiguously.
+        if c.flags.f_contiguous:
+            return c
+        planes = np.empty((c.shape[1], c.shape[0]), dtype=F32)
         for i in range(c.shape[1]):
-            out[:, i] = c[:, i]
-        return out
+            planes[i] = c[:, i]
+        return planes.T
     return np.ascontiguousarray(c)
 
 
@@ -618,7 +654,11 @@ def _implicit(sampler: Any, c: np.ndarray, bias: Any, quads: bool) -> np.ndarray
     n = c.shape[0]
     b = None if bias is None else _lanes(bias, n)
     if quads:
-        return sampler.sample(c, ddx=dfdx(c), ddy=dfdy(c), bias=b)
+        per_quad = getattr(sampler, "sample_quads", None)
+        if per_quad is not None and c.ndim == 2 and n % 4 == 0 and not _is_uniform(c):
+            # derivatives once per quad (the sampler's level of detail is per quad too)
+            return per_quad(c, _quad_delta(c, 2), _quad_delta(c, 1), bias=b)
+        return sampler.sample(c, ddx=_quad_diff(c, 2, True), ddy=_quad_diff(c, 1, True), bias=b)
     return sampler.sample(c, lod=np.zeros(n, dtype=F32), bias=b)
 
 

@@ -32,8 +32,25 @@ GUARD_BAND_PIXELS = 1 << 14  # |window x|, |window y| beyond this get side-clipp
 _MAX_POLY = 9  # 3 + one vertex per plane
 
 
+_PLANES: dict[tuple, np.ndarray] = {}
+
+
 def clip_planes(viewport: tuple[int, int, int, int]) -> np.ndarray:
-    """(6, 4) plane vectors P with inside <=> P . (x, y, z, w) >= 0: near, far, 4 guard sides."""
+    """(6, 4) plane vectors P with inside <=> P . (x, y, z, w) >= 0: near, far, 4 guard sides.
+
+    Cached per viewport (read-only): every draw asks for them."""
+    key = tuple(viewport)
+    planes = _PLANES.get(key)
+    if planes is None:
+        planes = _clip_planes(key)
+        planes.flags.writeable = False
+        if len(_PLANES) >= 64:
+            _PLANES.clear()
+        _PLANES[key] = planes
+    return planes
+
+
+def _clip_planes(viewport: tuple[int, int, int, int]) -> np.ndarray:
     vx, vy, vw, vh = (float(v) for v in viewport)
     g = float(GUARD_BAND_PIXELS)
     lo_x = (-g - vx) * 2.0 / vw - 1.0
@@ -163,6 +180,16 @@ def clip_lines(
     return vb, PrimitiveBatch(prims.kind, verts[keep], prims.prim[keep], prims.draw_id)
 
 
+def _inside_volume(rows: list) -> bool:
+    """Every vertex finite with w > 0 and -w <= x, y, z <= w: the view-volume test
+    P . v >= 0 (the zero terms of P . v are exact and rounding keeps the sign of x + w)."""
+    inf = float("inf")
+    for x, y, z, w in rows:
+        if not (0.0 < w < inf and -w <= x <= w and -w <= y <= w and -w <= z <= w):
+            return False
+    return True
+
+
 def clip_triangles(
     vb: VertexBatch,
     prims: PrimitiveBatch,
@@ -178,7 +205,10 @@ def clip_triangles(
     (the lesson references agree better this way).
     """
     pos = vb.position
-    if pos.shape[0] and np.isfinite(pos).all():  # the common case in few calls: all inside
+    if planes is _VOLUME and 0 < pos.shape[0] <= 16:  # a few vertices: Python floats
+        if _inside_volume(pos.tolist()):
+            return vb, prims
+    elif pos.shape[0] and np.isfinite(pos).all():  # the common case in few calls: all inside
         if (pos @ planes.T).min() >= 0.0 and pos[:, 3].min() > 0.0:
             return vb, prims
     prims = drop_non_finite(vb, prims)

@@ -13,12 +13,16 @@ buffer the depth (stencil) test passes and nothing is written, as the spec says.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from pywebgl.pipeline import gl
 from pywebgl.pipeline.framebuffer import (
+    clamp01,
+    clip_ufunc,
+    decode_color,
     decode_planes,
     depth_from_keys,
     encode_color,
@@ -259,6 +263,107 @@ def blend(state: FixedFunctionState, src: np.ndarray, dst: np.ndarray) -> np.nda
     return out
 
 
+# Factors that are the same function for the RGB and the alpha channels when used as both
+# the RGB and the alpha factor (table 4.1: the alpha column of X_COLOR is the source's /
+# destination's / constant's alpha, which is channel 3 of the lane itself).  With such
+# factors and one equation for both, blending is one formula over all four channels.
+_LANE_FACTORS = frozenset({
+    gl.ZERO, gl.ONE, gl.SRC_COLOR, gl.ONE_MINUS_SRC_COLOR, gl.DST_COLOR, gl.ONE_MINUS_DST_COLOR,
+    gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.DST_ALPHA, gl.ONE_MINUS_DST_ALPHA,
+    gl.CONSTANT_COLOR, gl.ONE_MINUS_CONSTANT_COLOR, gl.CONSTANT_ALPHA, gl.ONE_MINUS_CONSTANT_ALPHA,
+})  # fmt: skip
+
+
+def blend_lane_major(state: FixedFunctionState) -> bool:
+    """Whether ``blend_lanes`` applies: glBlendFunc-style factors (RGB factor == alpha factor,
+    none of them SRC_ALPHA_SATURATE) and one equation for RGB and alpha."""
+    srgb, drgb, sa, da = state.blend_func
+    eq_rgb, eq_a = state.blend_equation
+    return (
+        srgb == sa
+        and drgb == da
+        and eq_rgb == eq_a
+        and srgb in _LANE_FACTORS
+        and drgb in _LANE_FACTORS
+    )
+
+
+def _spread(a: np.ndarray) -> np.ndarray:
+    """Flat (4k,) array with each of the k values of ``a`` repeated for its 4 channels."""
+    r = np.empty((a.shape[0], 4), dtype=a.dtype)
+    c0 = r[:, 0]
+    c0[...] = a
+    r[:, 1] = c0
+    r[:, 2] = c0
+    r[:, 3] = c0
+    return r.reshape(-1)
+
+
+def _lane_factor(f: int, src: np.ndarray, dst: np.ndarray, const):
+    """Factor ``f`` of table 4.1 for lane-major flat colours (4k,): scalar or (4k,) array."""
+    if f == gl.ZERO:
+        return 0.0
+    if f == gl.ONE:
+        return 1.0
+    if f == gl.SRC_COLOR:
+        return src
+    if f == gl.ONE_MINUS_SRC_COLOR:
+        return 1.0 - src
+    if f == gl.DST_COLOR:
+        return dst
+    if f == gl.ONE_MINUS_DST_COLOR:
+        return 1.0 - dst
+    if f == gl.SRC_ALPHA:
+        return _spread(src[3::4])
+    if f == gl.ONE_MINUS_SRC_ALPHA:
+        return _spread(1.0 - src[3::4])
+    if f == gl.DST_ALPHA:
+        return _spread(dst[3::4])
+    if f == gl.ONE_MINUS_DST_ALPHA:
+        return _spread(1.0 - dst[3::4])
+    k = src.shape[0] // 4
+    if f == gl.CONSTANT_COLOR:
+        return np.tile(const, k)
+    if f == gl.ONE_MINUS_CONSTANT_COLOR:
+        return np.tile(1.0 - const, k)
+    if f == gl.CONSTANT_ALPHA:
+        return const[3:4]
+    return 1.0 - const[3:4]  # ONE_MINUS_CONSTANT_ALPHA
+
+
+def blend_lanes(state: FixedFunctionState, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
+    """``blend`` for lane-major colours, src, dst (k, 4) C-contiguous -> (k, 4), when
+    ``blend_lane_major(state)``: every channel is ``s * fs (+|-) d * fd`` with its own
+    channel's factor value, the same float32 operations as ``blend`` performs per channel,
+    so the results are identical; but every NumPy loop is a flat pass over 4k values, with
+    no transposition on the way in or out."""
+    f_s, f_d = state.blend_func[0], state.blend_func[1]
+    const = None
+    if f_s in _CONSTANT_FACTORS or f_d in _CONSTANT_FACTORS:
+        const = np.clip(np.asarray(state.blend_color, src.dtype), 0.0, 1.0)
+    s, d = src.reshape(-1), dst.reshape(-1)
+    out = np.empty_like(s)
+    _equation(
+        state.blend_equation[0],
+        _term(s, _lane_factor(f_s, s, d, const)),
+        _term(d, _lane_factor(f_d, s, d, const)),
+        out,
+    )
+    return out.reshape(src.shape)
+
+
+_TRUE = np.ones(0, bool)
+
+
+def _all_true(k: int) -> np.ndarray:
+    """A read-only all-True (k,) view of one shared buffer."""
+    global _TRUE
+    if _TRUE.shape[0] < k:
+        _TRUE = np.ones(max(k, 2 * _TRUE.shape[0], 1024), bool)
+        _TRUE.flags.writeable = False
+    return _TRUE[:k]
+
+
 def apply_fragment_ops(
     views: TargetViews,
     state: FixedFunctionState,
@@ -278,7 +383,7 @@ def apply_fragment_ops(
     if not (stencil_on or depth_on):  # every fragment passes: only the writes
         if k:
             write_fragments(views, state, pix, zq, color)
-        passed = np.ones(k, bool)
+        passed = _all_true(k)
         return OpsResult(passed, passed)
     passed = np.ones(k, bool)
     if stencil_on:
@@ -363,11 +468,39 @@ def write_fragments(
     if state.blend and sel is not None:
         color = color[sel]
     old = views.get_color(pix) if need_old else None
-    if state.blend:  # float32 (as Chromium: scene blend_factors_exact), channel-major
-        src = np.ascontiguousarray(color.T, dtype=np.float32)
-        np.fmax(src, np.float32(0.0), out=src)
-        np.fmin(src, np.float32(1.0), out=src)
-        new = encode_planes(blend(state, src, decode_planes(old, fmt, np.float32)), fmt)
+    if state.blend and blend_lane_major(state):  # float32 (Chromium), lane-major
+        if color.dtype != np.float32:
+            color = color.astype(np.float32)
+        src = clamp01(color, np.empty((color.shape[0], 4), np.float32))
+        out = blend_lanes(state, src, decode_color(old, fmt, np.float32))
+        if all(math.isfinite(v) for v in state.blend_color):  # no NaN can arise: one clip
+            clip_ufunc(out, np.float32(0.0), np.float32(1.0), out=out)
+            new = encode_color(out, fmt, clamped=True)
+        else:
+            new = encode_color(out, fmt)
+    elif state.blend:  # float32 (as Chromium: scene blend_factors_exact), channel-major
+        if color.dtype != np.float32:
+            color = color.astype(np.float32)
+        src = clamp01(color.T, np.empty((4, color.shape[0]), np.float32))  # (and transpose)
+        out = blend(state, src, decode_planes(old, fmt, np.float32))
+        new = encode_planes(out, fmt, inplace=True)
+    elif color.ndim == 2 and color.shape[0] > 1 and color.strides[0] == 0:
+        # one colour for every lane (a broadcast view): encode it once, store one word
+        word = encode_color(color[:1], fmt).view(np.uint32)[0, 0]
+        if not all(mask):
+            bm = np.array([255 if m else 0 for m in mask], np.uint8).view(np.uint32)[0]
+            word = (old.view(np.uint32).reshape(-1) & ~bm) | (word & bm)
+        if views.color is not None:
+            views.color[pix] = word
+        else:
+            views.set_color(
+                pix,
+                np.broadcast_to(np.uint32(word), pix.shape)
+                .astype(np.uint32)
+                .view(np.uint8)
+                .reshape(-1, 4),
+            )
+        return
     else:
         new = encode_color(color, fmt)
         if sel is not None:

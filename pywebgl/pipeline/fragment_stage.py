@@ -46,5 +46,7 @@ def shade_fragments(
     color = np.asarray(out.color, dtype=np.float32)
     if color.shape != (m, 4):
         color = np.broadcast_to(color, (m, 4))
-    kept = np.broadcast_to(np.asarray(out.kept, dtype=bool), (m,))
+    kept = out.kept
+    if not (isinstance(kept, np.ndarray) and kept.dtype == np.bool_ and kept.shape == (m,)):
+        kept = np.broadcast_to(np.asarray(kept, dtype=bool), (m,))
     return FragmentOutput(color, kept)

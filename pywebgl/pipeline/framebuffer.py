@@ -40,7 +40,25 @@ def _widen(q: np.ndarray, b: int) -> np.ndarray:
     return ((q.astype(np.uint16) * 255 + (top >> 1)) // top).astype(np.uint8)
 
 
-def encode_color(c: np.ndarray, fmt: str, clear: bool = False) -> np.ndarray:
+_ZERO = np.float32(0.0)
+_ONE = np.float32(1.0)
+try:  # the ufunc np.clip calls (a SIMD loop), without np.clip's Python layers (~2 us a call)
+    from numpy._core.umath import clip as clip_ufunc
+except ImportError:  # pragma: no cover - other NumPy layouts
+    clip_ufunc = np.clip
+
+
+def clamp01(c: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """``out = min(max(c, 0), 1)`` in float32 with NaN -> 0 (as ``fmin(fmax(c, 0), 1)``; a
+    zero may keep its sign, which no colour conversion or blend can observe).  One clip
+    pass and a max (NaN propagates) instead of two NaN-aware passes."""
+    clip_ufunc(c, _ZERO, _ONE, out=out)
+    if out.size and np.isnan(out.max()):
+        out[np.isnan(out)] = _ZERO
+    return out
+
+
+def encode_color(c: np.ndarray, fmt: str, clear: bool = False, clamped: bool = False) -> np.ndarray:
     """Float colours (k, 4), clamped to [0, 1] here (NaN -> 0), -> stored uint8 (k, 4).
 
     Drawn fragments: ``rint(float32(c) * float32(2**b - 1))``, product in float32 and round
@@ -48,9 +66,15 @@ def encode_color(c: np.ndarray, fmt: str, clear: bool = False) -> np.ndarray:
     renderbuffer_*).  ``clear=True`` (glClear): RGBA8 rounds half up after the float32
     product and sum, ``floor(float32(float32(c * 255) + 0.5))``; smaller formats round half
     to even as fragments do (scenes clear_rounding_rgba8, clear_rounding_rgba4).
+    ``clamped``: ``c`` is a C-contiguous float32 scratch array already in [0, 1] (no NaN)
+    that the caller gives up: converted in place.
     """
-    x = np.fmax(np.asarray(c, np.float32), np.float32(0.0))  # NaN -> 0
-    np.fmin(x, np.float32(1.0), out=x)
+    c = np.asarray(c)
+    if clamped and c.dtype == np.float32 and c.flags.c_contiguous:
+        x = c
+    else:
+        x = np.empty(c.shape, np.float32)  # C order whatever the input's layout
+        clamp01(c if c.dtype == np.float32 else c.astype(np.float32), x)
     if fmt == "RGBA8":
         x *= np.float32(255.0)
         if clear:
@@ -84,12 +108,13 @@ def decode_color(d: np.ndarray, fmt: str, dtype=np.float32) -> np.ndarray:
 _LITTLE = np.little_endian
 
 
-def encode_planes(c: np.ndarray, fmt: str) -> np.ndarray:
+def encode_planes(c: np.ndarray, fmt: str, inplace: bool = False) -> np.ndarray:
     """Channel-major float colours (4, k) -> stored uint8 (k, 4) (C-contiguous); the
-    rounding of ``encode_color`` for drawn fragments (float32 product, half to even)."""
+    rounding of ``encode_color`` for drawn fragments (float32 product, half to even).
+    ``inplace``: ``c`` is a float32 scratch array the caller gives up (no copy made)."""
     k = c.shape[1]
-    x = np.fmax(np.asarray(c, np.float32), np.float32(0.0))  # NaN -> 0
-    np.fmin(x, np.float32(1.0), out=x)
+    c = np.asarray(c, np.float32)
+    x = clamp01(c, c if inplace else np.empty(c.shape, np.float32))
     if fmt == "RGBA8":  # all four planes at once
         x *= np.float32(255.0)
         np.rint(x, out=x)  # integral values in [0, 255]

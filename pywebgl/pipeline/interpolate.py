@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from pywebgl.pipeline.batches import KIND_POINT, FragmentBatch, PrimitiveSetup, WindowVertices
-from pywebgl.pipeline.framebuffer import quantize_depth  # noqa: F401  (re-exported)
+from pywebgl.pipeline.framebuffer import quantize_depth
 
 _QUAD_DX = np.array([0, 1, 0, 1], dtype=np.int64)
 _QUAD_DY = np.array([0, 0, 1, 1], dtype=np.int64)
@@ -53,62 +53,201 @@ _MAX_RUNS = 8
 
 def _runs(tri: np.ndarray) -> list[tuple[int, int, int]] | None:
     """(primitive, start, end) of each run of equal lanes when ``tri`` has at most
-    ``_MAX_RUNS`` of them (the rasterizer emits small draws primitive by primitive), else
-    None.  Per-run scalar coefficients replace per-lane gathers; the arithmetic per lane is
-    the same IEEE operations, so the values are identical."""
+    ``_MAX_RUNS`` of them, or one per 2048 lanes (the rasterizer emits small draws
+    primitive by primitive), else None.  Per-run scalar coefficients replace per-lane
+    gathers; the arithmetic per lane is the same IEEE operations, so the values are
+    identical."""
     m = tri.shape[0]
     if m == 0:
         return None
-    cut = np.flatnonzero(tri[1:] != tri[:-1])
-    if cut.shape[0] >= _MAX_RUNS:
+    t0 = tri[0]
+    if t0 == tri[-1] and tri.min() == tri.max():  # one primitive (most chunks)
+        return [(int(t0), 0, m)]
+    limit = max(_MAX_RUNS, m >> 11)  # a run costs a few ufunc calls
+    if m > 4096:  # the changes within a sample of lanes are at most those of all lanes
+        smp = tri[:: m >> 8]
+        if np.count_nonzero(smp[1:] != smp[:-1]) >= limit:
+            return None
+    new = tri[1:] != tri[:-1]
+    if np.count_nonzero(new) >= limit:
         return None
+    cut = np.flatnonzero(new)
     starts = [0, *(cut + 1).tolist()]
     ends = [*starts[1:], m]
     return [(int(tri[a]), a, b) for a, b in zip(starts, ends, strict=True)]
 
 
-def _plane(
-    setup: PrimitiveSetup, row: int, tri, pxf, pyf, t0: int | None, runs: list | None = None
-) -> np.ndarray:
-    p = setup.planes
-    if t0 is not None:  # one primitive: scalar coefficients instead of gathers
-        return p[row, t0] + p[row + 1, t0] * pxf + p[row + 2, t0] * pyf
-    if runs is not None and pxf.dtype == np.float64 and pyf.dtype == np.float64:
-        out = np.empty(tri.shape[0], np.float64)
-        for t, a, b in runs:
-            out[a:b] = p[row, t] + p[row + 1, t] * pxf[a:b] + p[row + 2, t] * pyf[a:b]
+def _plane_into(out, tmp, p, row, tri, pxf, pyf, runs) -> np.ndarray:
+    """``out`` = c0 + cx*px + cy*py of plane ``row`` for float64 lanes, always as
+    (c0 + cx*px) + cy*py (every path evaluates the same IEEE operations in this order);
+    ``tmp`` is scratch of the same size."""
+    if runs is None:
+        out[:] = p[row].take(tri) + p[row + 1].take(tri) * pxf + p[row + 2].take(tri) * pyf
         return out
-    return p[row].take(tri) + p[row + 1].take(tri) * pxf + p[row + 2].take(tri) * pyf
+    for t, a, b in runs:
+        c0, cx, cy = p[row : row + 3, t].tolist()
+        o, s = out[a:b], tmp[a:b]
+        np.multiply(pxf[a:b], cx, out=o)
+        o += c0
+        np.multiply(pyf[a:b], cy, out=s)
+        o += s
+    return out
+
+
+_TABLE_RUN = 2048  # runs of at least this many lanes evaluate planes from tables
+_XS = np.arange(4096, dtype=np.float64)
+
+
+def _coords(n: int) -> np.ndarray:
+    """0.0, 1.0, ... n-1 (float64, cached and grown)."""
+    global _XS
+    if _XS.shape[0] < n:
+        _XS = np.arange(max(n, 2 * _XS.shape[0]), dtype=np.float64)
+    return _XS[:n]
+
+
+def _planes_by_tables(out, setup, lo, hi, px, py, runs, clamp: bool) -> bool:
+    """``out[j]`` = planes lo..hi-1 of ``_plane_table`` at the lanes, from per-run tables
+    A[x] = c0 + cx*x and B[y] = cy*y over the run's pixel range: (c0 + cx*px) + cy*py is the
+    same IEEE operations, evaluated once per column/row instead of per lane.  False (and
+    ``out`` partly written) when a run is short or has a negative coordinate.
+
+    ``clamp`` clamps the last row to [0, 1] (window z), skipping it where it cannot change a
+    value: A and B are monotone in x and y and rounding is monotone, so every lane lies
+    between the sums of the tables' extremes."""
+    if px.dtype.kind != "i" or py.dtype.kind != "i":
+        return False
+    if min(b - a for _, a, b in runs) < _TABLE_RUN:
+        return False
+    pt = _plane_table(setup)
+    for t, a, b in runs:
+        x, y = px[a:b], py[a:b]
+        x0, x1, y0, y1 = int(x.min()), int(x.max()), int(y.min()), int(y.max())
+        if x0 < 0 or y0 < 0:
+            return False
+        q = pt[t, lo:hi]  # (k, 3): c0, cx, cy per plane
+        ta = _coords(x1 + 1) * q[:, 1:2]
+        ta += q[:, 0:1]
+        tb = _coords(y1 + 1) * q[:, 2:3]
+        o = out[:, a:b]
+        # indices are validated above: mode="clip" skips the per-lane bounds checks
+        ta.take(x, axis=1, out=o, mode="clip")
+        o += tb.take(y, axis=1, mode="clip")
+        if clamp:
+            ea, eb = ta[-1, [x0, x1]].tolist(), tb[-1, [y0, y1]].tolist()
+            zlo, zhi = min(ea) + min(eb), max(ea) + max(eb)
+            if not (zlo > 0.0 and zhi <= 1.0):  # also NaN
+                np.maximum(o[-1], 0.0, out=o[-1])
+                np.minimum(o[-1], 1.0, out=o[-1])
+    return True
+
+
+def _flat_z(setup: PrimitiveSetup) -> tuple[np.ndarray, np.ndarray, bool]:
+    """Primitives whose window z plane is constant (cached): (clamped z, which, all).
+
+    With cx = cy = 0 and c0 finite and nonzero, (c0 + cx*px) + cy*py adds signed zeros to
+    c0 (integer px, py are finite), which is c0 exactly: screen-parallel primitives, the
+    common case of 2D and layered scenes."""
+    got = setup.__dict__.get("_flat_z")
+    if got is None:
+        p = setup.planes
+        c0 = p[6]
+        ok = (p[7] == 0.0) & (p[8] == 0.0) & np.isfinite(c0) & (c0 != 0.0)
+        got = (np.minimum(np.maximum(c0, 0.0), 1.0), ok, bool(ok.all()))
+        setup.__dict__["_flat_z"] = got
+    return got
+
+
+def _flat_z_lanes(setup, tri, px, py, runs) -> np.ndarray | None:
+    """``plane_z`` of lanes whose primitives all have a constant z plane, else None."""
+    if px.dtype.kind not in "iu" or py.dtype.kind not in "iu" or setup.planes.shape[1] == 0:
+        return None
+    zc, ok, every = _flat_z(setup)
+    if runs is None:
+        return zc.take(tri) if every else None
+    if not (every or all(ok[t] for t, _, _ in runs)):
+        return None
+    z = np.empty(tri.shape[0], np.float64)
+    for t, a, b in runs:
+        z[a:b] = zc[t]
+    return z
 
 
 def plane_z(
     setup: PrimitiveSetup, tri: np.ndarray, px: np.ndarray, py: np.ndarray, t0: int | None = -1
 ) -> np.ndarray:
     """Window z of fragments (float64, clamped to [0, 1]); the one formula every path uses."""
-    z = _plane(setup, 6, tri, px, py, single_primitive(tri) if t0 == -1 else t0)
-    if z.ndim == 0:
-        z = np.full(tri.shape[0], z)
+    m = tri.shape[0]
+    if t0 == -1:
+        runs = _runs(tri)
+    else:
+        runs = None if t0 is None else [(t0, 0, m)]
+    return _plane_z(setup, tri, px, py, runs)
+
+
+def plane_z_keys(
+    setup: PrimitiveSetup, tri: np.ndarray, px: np.ndarray, py: np.ndarray, depth_bits: int
+) -> np.ndarray:
+    """``quantize_depth(plane_z(setup, tri, px, py), depth_bits)``, with the one z of each
+    screen-parallel primitive (``_flat_z``) quantised once instead of per lane."""
+    runs = _runs(tri)
+    if px.dtype.kind in "iu" and py.dtype.kind in "iu" and setup.planes.shape[1]:
+        zc, ok, every = _flat_z(setup)
+        if runs is not None and (every or all(ok[t] for t, _, _ in runs)):
+            keys = quantize_depth(zc[[t for t, _, _ in runs]], depth_bits).tolist()
+            out = np.empty(tri.shape[0], np.int64)
+            for (_, a, b), k in zip(runs, keys, strict=True):
+                out[a:b] = k
+            return out
+        if runs is None and every:
+            return quantize_depth(zc, depth_bits).take(tri)
+    return quantize_depth(_plane_z(setup, tri, px, py, runs), depth_bits)
+
+
+def _plane_z(setup, tri, px, py, runs) -> np.ndarray:
+    m = tri.shape[0]
+    z = _flat_z_lanes(setup, tri, px, py, runs)
+    if z is not None:
+        return z
+    z = np.empty(m, np.float64)
+    if runs is not None and _planes_by_tables(z[None], setup, 2, 3, px, py, runs, True):
+        return z
+    if runs is None:  # int64 pixel coordinates convert exactly in the products
+        p = setup.planes
+        z = p[6].take(tri) + p[7].take(tri) * px + p[8].take(tri) * py
+    else:
+        pxf = px if px.dtype == np.float64 else px.astype(np.float64)
+        pyf = py if py.dtype == np.float64 else py.astype(np.float64)
+        _plane_into(z, np.empty(m, np.float64), setup.planes, 6, tri, pxf, pyf, runs)
     np.maximum(z, 0.0, out=z)
     return np.minimum(z, 1.0, out=z)
 
 
 def _tables(setup: PrimitiveSetup, win: WindowVertices, varyings: np.ndarray) -> tuple:
-    """Per-primitive tables, contiguous, cached on the setup: 1/w of the three vertices, and
-    the varyings as v0, v1 - v0, v2 - v0 (each (t, V) float32)."""
+    """Per-primitive tables, cached on the setup: 1/w of the three vertices (t, 3) float64,
+    and the varyings as v0 (t, V), and v1 - v0, v2 - v0 (t, 2, V) float32."""
     t = setup.__dict__.get("_tables")
     if t is None:
-        cols = [np.ascontiguousarray(setup.verts[:, k]) for k in range(3)]
-        iws = [win.inv_w[c] for c in cols]
-        v0 = varyings[cols[0]]
-        vt = [v0]
-        if setup.kind != KIND_POINT:
-            vt.append(varyings[cols[1]] - v0)
-            vt.append(varyings[cols[2]] - v0)
-        t = (iws, vt)
+        verts = setup.verts
+        iw = win.inv_w.take(verts)
+        if setup.kind == KIND_POINT:
+            t = (iw, varyings.take(verts[:, 0], axis=0), None)
+        else:
+            vv = varyings.take(verts, axis=0)  # (t, 3, V)
+            t = (iw, np.ascontiguousarray(vv[:, 0]), vv[:, 1:] - vv[:, :1])
         setup.__dict__["_tables"] = t
     return t
 
 
+def _gather_tables(setup: PrimitiveSetup, tables: tuple) -> tuple:
+    """Contiguous per-column tables for per-lane gathers (cached): 1/w rows (3, t) and
+    v1 - v0, v2 - v0 as (t, V) each."""
+    g = setup.__dict__.get("_gather")
+    if g is None:
+        iw, _, d = tables
+        g = tuple(np.ascontiguousarray(a) for a in (iw.T, d[:, 0], d[:, 1]))
+        setup.__dict__["_gather"] = g
+    return g
 
 
 def make_quads(
@@ -159,6 +298,35 @@ def _uniform_front(setup: PrimitiveSetup) -> bool | None:
     return d["_front_all"]
 
 
+def _plane_table(setup: PrimitiveSetup) -> np.ndarray:
+    """The planes as (t, 3 planes, 3 coefficients c0 cx cy) (cached)."""
+    pt = setup.__dict__.get("_plane_table")
+    if pt is None:
+        pt = setup.__dict__["_plane_table"] = np.ascontiguousarray(setup.planes.T.reshape(-1, 3, 3))
+    return pt
+
+
+def _planes_into(out, tmp, setup, rows, tri, pxf, pyf, runs) -> np.ndarray:
+    """``out[j]`` = c0 + cx*px + cy*py of plane ``rows[j]`` ((k, m) float64, in the order
+    of ``_plane_into``); ``tmp`` is scratch.
+    ``rows`` is a run of (0, 3, 6): b1, b2, z."""
+    if runs is None:
+        for j, row in enumerate(rows):
+            _plane_into(out[j], tmp[j], setup.planes, row, tri, pxf, pyf, None)
+        return out
+    lo = rows[0] // 3
+    hi = lo + len(rows)
+    pt = _plane_table(setup)
+    for t, a, b in runs:
+        q = pt[t, lo:hi]  # (k, 3)
+        o, s = out[:, a:b], tmp[:, a:b]
+        np.multiply(pxf[a:b], q[:, 1:2], out=o)
+        o += q[:, 0:1]
+        np.multiply(pyf[a:b], q[:, 2:3], out=s)
+        o += s
+    return out
+
+
 def build_fragments(
     setup: PrimitiveSetup,
     win: WindowVertices,
@@ -175,60 +343,67 @@ def build_fragments(
 
     ``need_z`` False leaves ``z`` None (the caller has the quantised depth already);
     ``need_frag_coord`` False gives a zero ``frag_coord`` (a read-only broadcast) for shaders
-    that do not read gl_FragCoord.
+    that do not read gl_FragCoord.  ``covered`` None means every lane is covered (a
+    read-only constant).
     """
     m = tri.shape[0]
-    t0 = single_primitive(tri)
     need_z = need_z or need_frag_coord
     nvar = varyings.shape[1]
-    # float pixel coordinates only when a plane is evaluated (untextured, varying-less
-    # shaders with the depth from the resolve key need none)
-    if need_z or nvar or setup.kind == KIND_POINT:
+    point = setup.kind == KIND_POINT
+    bary = not point and bool(nvar or need_frag_coord)
+    runs = _runs(tri) if (need_z or bary) else None
+    z = _flat_z_lanes(setup, tri, px, py, runs) if need_z else None
+    # planes evaluated together as rows of one (k, m) array: b1, b2 (barycentrics), z
+    rows = ((0, 3) if bary else ()) + ((6,) if need_z and z is None else ())
+    if rows or point or need_frag_coord:
         pxf = px.astype(np.float64)
         pyf = py.astype(np.float64)
-    z = plane_z(setup, tri, pxf, pyf, t0) if need_z else None
-    iws, vt = _tables(setup, win, varyings)
-
-    runs = _runs(tri) if t0 is None and (nvar or need_frag_coord) else None
-
-    def per_prim(a: np.ndarray):
-        if t0 is not None:
-            return a[t0]
-        if runs is not None:
-            out = np.empty(m, a.dtype)
-            for t, lo, hi in runs:
-                out[lo:hi] = a[t]
-            return out
-        return a.take(tri)
+    if rows:
+        # (tables as in plane_z measured slower here: two planes, no clamp to skip)
+        k = len(rows)
+        pl = np.empty((k, m), np.float64)
+        tmp = np.empty((k, m), np.float64)
+        _planes_into(pl, tmp, setup, rows, tri, pxf, pyf, runs)
+    if need_z and z is None:
+        z = pl[-1]
+        np.maximum(z, 0.0, out=z)
+        np.minimum(z, 1.0, out=z)
+    iw, v0, d = _tables(setup, win, varyings)
 
     inv_w = None
-    if setup.kind == KIND_POINT:
+    vary = None
+    if point:
         if need_frag_coord:
-            inv_w = per_prim(iws[0]) * np.ones(m)
-        vary = vt[0].take(tri, axis=0)
-    elif nvar or need_frag_coord:
-        b1 = _plane(setup, 0, tri, pxf, pyf, t0, runs)
-        b2 = _plane(setup, 3, tri, pxf, pyf, t0, runs)
-        q1 = b1 * per_prim(iws[1])
-        q2 = b2 * per_prim(iws[2])
-        inv_w = (1.0 - b1 - b2) * per_prim(iws[0])
-        inv_w += q1
-        inv_w += q2
-        vary = np.empty((m, 0), np.float32)
+            inv_w = iw[:, 0].take(tri)
+        vary = v0.take(tri, axis=0)
+    elif bary:
+        # ES 2.0.25 eq. 3.8: 1/w = b0/w0 + b1/w1 + b2/w2 with b0 = 1 - b1 - b2, and the
+        # perspective-correct weights l_k = (b_k/w_k) / (1/w), in this operation order
+        b12 = pl[0:2]
+        q = tmp[0:2]  # q_k = b_k / w_k
+        inv_w = np.empty(m, np.float64)
+        if runs is not None:
+            for t, a, b in runs:
+                w = iw[t]
+                np.multiply(b12[:, a:b], w[1:, None], out=q[:, a:b])
+                o = inv_w[a:b]
+                np.subtract(1.0, b12[0, a:b], out=o)
+                o -= b12[1, a:b]
+                o *= w[0]
+        else:
+            iwg = _gather_tables(setup, (iw, v0, d))[0]
+            np.multiply(b12[0], iwg[1].take(tri), out=q[0])
+            np.multiply(b12[1], iwg[2].take(tri), out=q[1])
+            np.subtract(1.0, b12[0], out=inv_w)
+            inv_w -= b12[1]
+            inv_w *= iwg[0].take(tri)
+        inv_w += q[0]
+        inv_w += q[1]
         if nvar:
-            l1 = (q1 / inv_w).astype(np.float32)
-            l2 = (q2 / inv_w).astype(np.float32)
-            # v = v0 + l1 (v1 - v0) + l2 (v2 - v0): whole rows gathered per lane (one row
-            # gather beats V column gathers; the (m, V) * (m, 1) products measured faster
-            # than repeating the weights V times)
-            vary = vt[0].take(tri, axis=0)
-            g1 = vt[1].take(tri, axis=0)
-            g1 *= l1[:, None]
-            g2 = vt[2].take(tri, axis=0)
-            g2 *= l2[:, None]
-            vary += g1
-            vary += g2
-    else:
+            # float64 quotients rounded to float32 (as astype would)
+            lam = np.divide(q, inv_w, out=np.empty((2, m), np.float32))
+            vary = _varyings(setup, (iw, v0, d), tri, lam, runs)
+    if vary is None:
         vary = np.empty((m, 0), np.float32)
     if need_frag_coord:
         frag_coord = np.empty((m, 4), np.float32)
@@ -239,7 +414,7 @@ def build_fragments(
     else:
         frag_coord = _zeros4(m)
     point_coord = None
-    if setup.kind == KIND_POINT:
+    if point:
         ctr = setup.point_center.take(tri, axis=0)
         size = setup.point_size.take(tri)
         point_coord = np.empty((m, 2), np.float32)
@@ -247,9 +422,21 @@ def build_fragments(
         point_coord[:, 0] = 0.5 + (pxf + 0.5 - ctr[:, 0]) / size
         point_coord[:, 1] = 0.5 - (pyf + 0.5 - ctr[:, 1]) / size
     if covered is None:
-        covered = np.ones(m, dtype=bool)
+        covered = _const_bool(m, True)
     fa = _uniform_front(setup)
-    front = setup.front.take(tri) if fa is None else _const_bool(m, fa)
+    if fa is None and runs is not None:
+        f = setup.front
+        fr = {bool(f[t]) for t, _, _ in runs}
+        if len(fr) == 1:
+            fa = fr.pop()
+        else:
+            front = np.empty(m, bool)
+            for t, a, b in runs:
+                front[a:b] = f[t]
+    if fa is not None:
+        front = _const_bool(m, fa)
+    elif runs is None:
+        front = setup.front.take(tri)
     return FragmentBatch(
         tri,
         px,
@@ -263,3 +450,35 @@ def build_fragments(
         quads,
         setup.draw_id,
     )
+
+
+def _varyings(setup, tables, tri, lam, runs) -> np.ndarray:
+    """v = v0 + l1 (v1 - v0) + l2 (v2 - v0) in float32, as (m, V); ``lam`` is (l1, l2)."""
+    iw, v0, d = tables
+    m = tri.shape[0]
+    l1, l2 = lam
+    if runs is not None:  # per run: scalar coefficients, components as rows, no gathers
+        nv = v0.shape[1]
+        vt = np.empty((nv, m), np.float32)
+        s = np.empty((nv, m), np.float32)
+        vary = np.empty((m, nv), np.float32)
+        for t, a, b in runs:
+            o, sk = vt[:, a:b], s[:, a:b]
+            e = d[t]
+            np.multiply(l1[a:b], e[0][:, None], out=o)
+            o += v0[t][:, None]
+            np.multiply(l2[a:b], e[1][:, None], out=sk)
+            for k in range(nv):  # the last sum goes to the columns (beats a transpose)
+                np.add(o[k], sk[k], out=vary[a:b, k])
+        return vary
+    _, d1, d2 = _gather_tables(setup, tables)
+    # whole rows gathered per lane (one row gather beats V column gathers; the (m, V) *
+    # (m, 1) products measured faster than repeating the weights V times)
+    vary = v0.take(tri, axis=0)
+    g1 = d1.take(tri, axis=0)
+    g1 *= l1[:, None]
+    g2 = d2.take(tri, axis=0)
+    g2 *= l2[:, None]
+    vary += g1
+    vary += g2
+    return vary

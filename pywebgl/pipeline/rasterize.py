@@ -29,14 +29,24 @@ from types import SimpleNamespace
 import numpy as np
 
 from pywebgl.pipeline.batches import KIND_LINE, KIND_TRIANGLE, Coverage, PrimitiveSetup
-from pywebgl.pipeline.setup import HALF, ONE, _clamped_bbox
+from pywebgl.pipeline.setup import HALF, ONE, _clamped_bbox, raster_table_small, slot_row
 
 DEFAULT_CHUNK = 16384
 _ROW_BATCH = 1 << 16  # (primitive, row) pairs set up at once
 _EPS_X = 1.0 / 4096.0  # line endpoint perturbation, in pixels (finer than the subpixel grid)
 _EPS_Y = 1.0 / 8192.0
-_I64_MIN = np.iinfo(np.int64).min
-_I64_MAX = np.iinfo(np.int64).max
+
+
+_RAMP = np.arange(1 << 16, dtype=np.int64)  # 0, 1, 2, ... (read-only, grown on demand)
+_RAMP.flags.writeable = False
+
+
+def _ramp(m: int) -> np.ndarray:
+    global _RAMP
+    if _RAMP.shape[0] < m:
+        _RAMP = np.arange(max(m, 2 * _RAMP.shape[0]), dtype=np.int64)
+        _RAMP.flags.writeable = False
+    return _RAMP[:m]
 
 
 def _row_counts(setup: PrimitiveSetup) -> np.ndarray:
@@ -46,45 +56,122 @@ def _row_counts(setup: PrimitiveSetup) -> np.ndarray:
     return nrows
 
 
+_SMALL_TABLE = 8  # at most this many triangles: the raster table with Python ints
+
+
+def _raster_table(setup: PrimitiveSetup) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per-triangle span constants (cached on the setup): ``T`` (14, t) int64 and the rows
+    to scan ``ys``, ``n`` (t,) int64.
+
+    Edge k covers the centre of (px, py) iff a*(ONE*px + HALF) + b*(ONE*py + HALF) + c >= 0,
+    i.e. a*ONE*px + N_k(py) >= 0 with N_k = B_k*py + C_k (B = b*ONE, C = b*HALF + c +
+    a*HALF); exactly in integers: px >= -(N_k // (a*ONE)) when a > 0, px <= N_k // (-a*ONE)
+    when a < 0.  A CCW triangle has one or two edges of each sign: rows of T are B, C and
+    D = |a|*ONE of the slots (L1, L2, U1, U2) (a single edge fills both slots of its sign),
+    then the bbox x0 and x1.  A horizontal edge (a = 0) only bounds the rows
+    (B*py + C >= 0), folded into ``ys`` / ``n``."""
+    got = setup.__dict__.get("_raster")
+    if got is not None:
+        return got
+    e = setup.edges  # (3 edges, a b c, t)
+    bbox = setup.bbox
+    t = bbox.shape[0]
+    if t <= _SMALL_TABLE:
+        cols, ys, ns = [], [], []
+        for tri_edges, bb in zip(e.transpose(2, 0, 1).tolist(), bbox.tolist(), strict=True):
+            col, y0, n = slot_row(tri_edges, bb)
+            cols.append(col)
+            ys.append(y0)
+            ns.append(n)
+        got = setup.__dict__["_raster"] = raster_table_small(cols, ys, ns)
+        return got
+    # vectorised over the triangles
+    a, b, c = e[:, 0], e[:, 1], e[:, 2]
+    B = b * ONE
+    C = b * HALF + c + a * HALF
+    D = np.abs(a) * ONE
+    order = np.argsort(-a, axis=0, kind="stable")  # slot 0: a > 0, slot 2: a < 0
+    mid = order[1]
+    amid = np.take_along_axis(a, order[1:2], 0)[0]
+    slots = np.stack([order[0], np.where(amid > 0, mid, order[0]),
+                      np.where(amid < 0, mid, order[2]), order[2]])  # fmt: skip
+    T = np.empty((14, t), np.int64)
+    T[0:4] = np.take_along_axis(B, slots, 0)
+    T[4:8] = np.take_along_axis(C, slots, 0)
+    T[8:12] = np.take_along_axis(D, slots, 0)
+    T[12] = bbox[:, 0]
+    T[13] = bbox[:, 2]
+    ys_a = bbox[:, 1].copy()
+    ye_a = bbox[:, 3].copy()
+    hz = np.flatnonzero(amid == 0)
+    if hz.shape[0]:
+        k = mid[hz]
+        bh = B[k, hz]
+        ch = C[k, hz]
+        up = bh > 0
+        den = np.where(up, bh, -bh)
+        q = np.where(up, -(ch // den), ch // den)
+        ys_a[hz] = np.where(up, np.maximum(ys_a[hz], q), ys_a[hz])
+        ye_a[hz] = np.where(up, ye_a[hz], np.minimum(ye_a[hz], q))
+    n = np.maximum(ye_a - ys_a + 1, 0)
+    n[bbox[:, 2] < bbox[:, 0]] = 0
+    got = setup.__dict__["_raster"] = (T, ys_a, n)
+    return got
+
+
 def _spans(
     setup: PrimitiveSetup, t0: int, t1: int, nrows: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Rows of primitives t0..t1-1: (tri, py, x_first, x_last), x_last < x_first when empty."""
+    """Rows of primitives t0..t1-1: (tri, py, x_first, x_last), x_last < x_first when empty.
+
+    Triangles skip the rows a horizontal edge excludes (they would be empty)."""
     bbox = setup.bbox
-    nr = nrows[t0:t1]
-    total = int(nr.sum())
-    tri = np.repeat(np.arange(t0, t1, dtype=np.int64), nr)
-    starts = nr.cumsum() - nr
-    py = np.arange(total, dtype=np.int64) - np.repeat(starts - bbox[t0:t1, 1], nr)
-    lo = bbox[:, 0].take(tri)
-    hi = bbox[:, 2].take(tri)
     if setup.kind != KIND_TRIANGLE:
-        return tri, py, lo, hi
-    e = setup.edges  # (3 edges, a b c, t): covered iff a*X + b*Y + c >= 0
-    a = e[:, 0].take(tri, axis=1)  # (3, R)
-    n = e[:, 1].take(tri, axis=1)
-    n *= py * ONE + HALF
-    n += e[:, 2].take(tri, axis=1)
-    n += a * HALF
-    np.negative(n, out=n)  # covered iff a*ONE*px >= n
-    pos = a > 0
-    neg = a < 0
-    den = np.where(pos | neg, a * ONE, 1)
-    lower = np.where(pos, -((-n) // den), _I64_MIN).max(axis=0)
-    upper = np.where(neg, n // den, _I64_MAX).min(axis=0)
-    np.maximum(lo, lower, out=lo)
-    np.minimum(hi, upper, out=hi)
-    dead = (~(pos | neg) & (n > 0)).any(axis=0)  # a horizontal edge with the row outside
-    hi[dead] = lo[dead] - 1
+        nr = (_row_counts(setup) if nrows is None else nrows)[t0:t1]
+        total = int(nr.sum())
+        tri = np.repeat(np.arange(t0, t1, dtype=np.int64), nr)
+        starts = nr.cumsum() - nr
+        py = np.arange(total, dtype=np.int64) - np.repeat(starts - bbox[t0:t1, 1], nr)
+        return tri, py, bbox[:, 0].take(tri), bbox[:, 2].take(tri)
+    T, ys, n = _raster_table(setup)
+    nr = n[t0:t1]
+    cum = nr.cumsum()
+    total = int(cum[-1]) if cum.shape[0] else 0
+    if t1 - t0 == 1:  # one triangle: scalars instead of gathers
+        tri = np.full(total, t0, np.int64)
+        py = np.arange(ys[t0], ys[t0] + total, dtype=np.int64)
+        g = T[:, t0 : t0 + 1]
+    else:
+        tri = np.repeat(np.arange(t0, t1, dtype=np.int64), nr)
+        cum -= nr
+        cum -= ys[t0:t1]
+        py = cum.repeat(nr)
+        np.subtract(_ramp(total), py, out=py)
+        g = T.take(tri, axis=1)
+    q = g[0:4] * py
+    q += g[4:8]
+    q //= g[8:12]
+    lo = np.minimum(q[0], q[1])
+    np.negative(lo, out=lo)
+    np.maximum(lo, g[12], out=lo)
+    hi = np.minimum(q[2], q[3])
+    np.minimum(hi, g[13], out=hi)
     return tri, py, lo, hi
 
 
-def _expand(tri, py, lo, hi) -> Coverage:
-    counts = np.maximum(hi - lo + 1, 0)
-    m = int(counts.sum())
-    starts = counts.cumsum() - counts
-    px = np.arange(m, dtype=np.int64) + np.repeat(lo - starts, counts)
-    return Coverage(tri.repeat(counts), px, py.repeat(counts))
+def _expand(tri, py, lo, hi, counts=None) -> Coverage:
+    if counts is None:
+        counts = np.maximum(hi - lo + 1, 0)
+    cum = counts.cumsum()
+    m = int(cum[-1]) if cum.shape[0] else 0
+    # px = (lo - first lane of the row) + lane index
+    base = lo - cum
+    base += counts
+    px = base.repeat(counts)
+    px += _ramp(m)
+    # rows come in primitive order: one primitive when the first and last agree
+    t = np.full(m, tri[0]) if m and tri[0] == tri[-1] else tri.repeat(counts)
+    return Coverage(t, px, py.repeat(counts))
 
 
 def _lines(setup: PrimitiveSetup, rect: tuple[int, int, int, int]) -> Coverage:
@@ -136,13 +223,14 @@ def rasterize(
         for s in range(0, cov.count, chunk):
             yield Coverage(cov.tri[s : s + chunk], cov.px[s : s + chunk], cov.py[s : s + chunk])
         return
-    nrows = _row_counts(setup)
     # primitives in groups of about _ROW_BATCH rows, so memory stays bounded for huge draws
-    cum_rows = nrows.cumsum()
-    total_rows = int(cum_rows[-1])
-    if total_rows <= _ROW_BATCH:
-        groups = [(0, setup.count)]
-    else:
+    nrows = None
+    groups = [(0, setup.count)]
+    if setup.count * max(rect[3] - rect[1], 0) > _ROW_BATCH:  # else: bbox rows lie in rect
+        nrows = _row_counts(setup)
+        cum_rows = nrows.cumsum()
+        total_rows = int(cum_rows[-1])
+    if nrows is not None and total_rows > _ROW_BATCH:
         cuts = np.searchsorted(cum_rows, np.arange(_ROW_BATCH, total_rows, _ROW_BATCH)) + 1
         b = np.unique(np.r_[0, cuts, setup.count])
         groups = list(zip(b[:-1].tolist(), b[1:].tolist(), strict=False))
@@ -152,7 +240,7 @@ def rasterize(
         total = int(counts.sum())
         if total <= chunk:
             if total:
-                yield _expand(tri, py, lo, hi)
+                yield _expand(tri, py, lo, hi, counts)
             continue
         cum = counts.cumsum()
         cuts = np.searchsorted(cum, np.arange(chunk, total, chunk), side="left") + 1

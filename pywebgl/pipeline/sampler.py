@@ -21,8 +21,10 @@ Steps of ``TextureSampler.sample`` (one NumPy pass per step, never a loop over l
    derivatives (u = s * width, v = t * height of level 0), plus the shader ``bias``.
    The derivatives are whatever the caller passes; the GLSL runtime passes coarse ones, one
    value per 2x2 quad (lane 1 - lane 0, lane 2 - lane 0, lane 0 the quad's bottom-left pixel),
-   as SwiftShader does.  ``log2(rho)`` follows SwiftShader's approximation, not equation 3.17
-   literally, because real browsers (Chromium = ANGLE on SwiftShader) are our oracle:
+   as SwiftShader does -- through ``sample_quads``, one row per quad, so that rho and lambda
+   are evaluated once per quad (the same values as per lane).  ``log2(rho)`` follows
+   SwiftShader's approximation, not equation 3.17 literally, because real browsers
+   (Chromium = ANGLE on SwiftShader) are our oracle:
    ``lambda = (bits(float32(rho^2 * rho^2)) - 0x3F800000) * 2^-25``, the float32 bit pattern
    read as an integer being a piecewise-linear log2 (exact at powers of two), here of rho^4,
    divided by 4 (``log2_sqrt_swiftshader``).  ES 2.0.25 3.7.7 calls equations 3.17 / 3.18 the
@@ -227,6 +229,34 @@ class TextureSampler:
         with np.errstate(all="ignore"):
             return self._sample(coords, n, lod, ddx, ddy, bias)
 
+    def sample_quads(
+        self,
+        coords: np.ndarray,
+        ddx: np.ndarray,
+        ddy: np.ndarray,
+        *,
+        bias: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """``sample`` with coarse derivatives given once per 2x2 quad: row q of ``ddx`` /
+        ``ddy`` (shape (n/4, N)) is the derivative of lanes 4q..4q+3.  The same results as
+        ``sample`` with each row repeated for its four lanes (the lanes' float32 operations
+        would be identical), with the level of detail evaluated once per quad.  Cube maps
+        take the per-lane path: their face derivatives depend on each lane's face."""
+        coords = np.asarray(coords, dtype=F32)
+        n = int(coords.shape[0]) if coords.ndim else 1
+        if not self.complete or n == 0:
+            return _black(n)
+        if not self.needs_lambda:  # the derivatives cannot matter
+            return self.sample(coords, bias=bias)
+        ddx = np.asarray(ddx, dtype=F32)
+        ddy = np.asarray(ddy, dtype=F32)
+        if self.cube or ddx.shape[0] * 4 != n or ddy.shape[0] * 4 != n:
+            return self.sample(coords, ddx=ddx.repeat(4, axis=0), ddy=ddy.repeat(4, axis=0),
+                               bias=bias)  # fmt: skip
+        coords = coords.reshape(n, -1)
+        with np.errstate(all="ignore"):
+            return self._sample(coords, n, None, ddx, ddy, bias, quad=True)
+
     # --- implementation ---------------------------------------------------------------
 
     def _sample(
@@ -237,11 +267,14 @@ class TextureSampler:
         ddx: np.ndarray | None,
         ddy: np.ndarray | None,
         bias: np.ndarray | None,
+        quad: bool = False,
     ) -> np.ndarray:
+        """``quad``: ddx / ddy hold one row per 2x2 quad (``sample_quads``, 2D only)."""
         want_derivs = self.needs_lambda and lod is None and ddx is not None and ddy is not None
         if want_derivs:
-            ddx = np.asarray(ddx, dtype=F32).reshape(n, -1)
-            ddy = np.asarray(ddy, dtype=F32).reshape(n, -1)
+            rows = n // 4 if quad else n
+            ddx = np.asarray(ddx, dtype=F32).reshape(rows, -1)
+            ddy = np.asarray(ddy, dtype=F32).reshape(rows, -1)
         derivs = None
         if self.cube:
             face, s, t, derivs = _cube_face(coords, ddx if want_derivs else None, ddy)
@@ -254,8 +287,32 @@ class TextureSampler:
         if not self.needs_lambda:
             return self._filter(0, self.mag_linear, s, t, face)
 
-        lam = self._lambda(n, lod, derivs, bias)
-        minify = lam > self.c  # NaN -> magnification
+        if (
+            lod is None
+            and bias is None
+            and derivs is not None
+            and self.c == 0.0
+            and LOD_MODEL != "spec"
+        ):
+            # SwiftShader's lambda is positive iff the bits of float32 rho^4 exceed those of
+            # 1.0, i.e. iff rho^4 > 1 (NaN false either way): test that first, and compute
+            # lambda only when some lane minifies.
+            r4 = self._rho2(derivs)
+            np.multiply(r4, r4, out=r4)
+            minify = r4 > F32(1.0)
+            if not minify.any():
+                return self._filter(0, self.mag_linear, s, t, face)
+            lam = _swiftshader_lambda(r4)
+            if quad:
+                lam, minify = _spread_quads(lam), _spread_quads(minify)
+        elif quad:  # lambda per quad, then per lane: the bias is the lane's own
+            lam = _spread_quads(self._lambda(n // 4, None, derivs, None))
+            if bias is not None:
+                lam += np.asarray(bias, dtype=F32)
+            minify = lam > self.c
+        else:
+            lam = self._lambda(n, lod, derivs, bias)
+            minify = lam > self.c  # NaN -> magnification
         if self.min_linear == self.mag_linear or not minify.any() or minify.all():
             return self._minify(lam, minify, s, t, face, self.min_linear)
         # Different filters for magnified and minified lanes: two groups.
@@ -315,9 +372,27 @@ class TextureSampler:
         # out = out * (1 - frac) + other * frac, as out + (other - out) * frac
         other -= out
         flat = other.reshape(-1)
-        flat *= frac.repeat(4)  # flat 1-D (see _filter)
+        flat *= _per_channel(frac)  # flat 1-D (see _filter)
         out += other
         return out
+
+    def _rho2(self, derivs: tuple[np.ndarray, ...]) -> np.ndarray:
+        """rho^2 = max(ux^2 + vx^2, uy^2 + vy^2), evaluated in place (float32)."""
+        tx = self.texels
+        w, h = tx.w0, tx.h0
+        sx, tx, sy, ty = derivs
+        rx = np.multiply(sx, w)
+        rx *= rx
+        vx = np.multiply(tx, h)
+        vx *= vx
+        rx += vx
+        ry = np.multiply(sy, w)
+        ry *= ry
+        np.multiply(ty, h, out=vx)
+        vx *= vx
+        ry += vx
+        np.fmax(rx, ry, out=rx)
+        return rx
 
     def _lambda(
         self,
@@ -329,21 +404,7 @@ class TextureSampler:
         if lod is not None:
             lam = np.array(np.broadcast_to(np.asarray(lod, dtype=F32), (n,)), dtype=F32)
         elif derivs is not None:
-            tx = self.texels
-            w, h = tx.w0, tx.h0
-            sx, tx, sy, ty = derivs
-            # rho^2 = max(ux^2 + vx^2, uy^2 + vy^2), evaluated in place (same float32 ops)
-            rx = np.multiply(sx, w)
-            rx *= rx
-            vx = np.multiply(tx, h)
-            vx *= vx
-            rx += vx
-            ry = np.multiply(sy, w)
-            ry *= ry
-            np.multiply(ty, h, out=vx)
-            vx *= vx
-            ry += vx
-            np.fmax(rx, ry, out=rx)
+            rx = self._rho2(derivs)
             lam = log2_sqrt_exact(rx) if LOD_MODEL == "spec" else log2_sqrt_swiftshader(rx)
         else:
             lam = np.zeros(n, dtype=F32)
@@ -403,12 +464,8 @@ class TextureSampler:
         fv = np.floor(v)
         alpha = u - fu
         beta = v - fv
-        i0 = _index(fu, self.wrap_s, w, tx.pot_w)
-        j0 = _index(fv, self.wrap_t, h, tx.pot_h)
-        fu += F32(1.0)
-        fv += F32(1.0)
-        i1 = _index(fu, self.wrap_s, w, tx.pot_w)
-        j1 = _index(fv, self.wrap_t, h, tx.pot_h)
+        i0, i1 = _index_pair(fu, self.wrap_s, w, tx.pot_w)
+        j0, j1 = _index_pair(fv, self.wrap_t, h, tx.pot_h)
         j0 *= w
         j1 *= w
         if base is not None:
@@ -419,11 +476,12 @@ class TextureSampler:
         b1 = one - beta
         a1 *= _INV255
         alpha *= _INV255
-        w00 = a1 * b1
-        w10 = alpha * b1
-        a1 *= beta
-        alpha *= beta
-        return _weighted_taps(tex, (j0 + i0, j0 + i1, j1 + i0, j1 + i1), (w00, w10, a1, alpha))
+        # weights (1-a)(1-b), a(1-b), (1-a)b, ab (each a float32 product, as listed)
+        return _weighted_taps(
+            tex,
+            (j0 + i0, j0 + i1, j1 + i0, j1 + i1),
+            ((a1, b1), (alpha, b1), (a1, beta), (alpha, beta)),
+        )
 
     def _filter_cube_linear(
         self, level: int | np.ndarray, s: np.ndarray, t: np.ndarray, face: np.ndarray
@@ -471,7 +529,7 @@ class TextureSampler:
         tmp = np.empty(4 * m, dtype=F32)
         for i, j, wk in ((i0, j0, w00), (i1, j0, w10), (i0, j1, a1), (i1, j1, alpha)):
             texel = _cube_taps(tex, face, i, j, n, base)
-            np.multiply(texel, wk.repeat(4), out=tmp)
+            np.multiply(texel, _per_channel(wk), out=tmp)
             out += tmp
         return out.reshape(m, 4)
 
@@ -489,15 +547,18 @@ def log2_sqrt_swiftshader(r2: np.ndarray) -> np.ndarray:
     2^-25 -- a piecewise-linear log2 (exact at powers of two, linear within each octave) of
     ``rho^4``, divided by 4.  ``r2 == 0`` gives a very negative lambda (magnification), NaN
     stays NaN (treated as magnification), inf gives a large lambda (the last level)."""
-    r4 = np.multiply(r2, r2, dtype=F32)
+    return _swiftshader_lambda(np.multiply(r2, r2, dtype=F32))
+
+
+def _swiftshader_lambda(r4: np.ndarray) -> np.ndarray:
+    """``log2_sqrt_swiftshader`` from ``r4 = float32(r2 * r2)``."""
     # int32 is enough: r4 is a square (+0..+inf, never -0) or NaN, so non-NaN bits are in
     # [0, 0x7F800000] and the difference cannot overflow; NaN lanes are overwritten below.
     bits = r4.view(np.int32) - np.int32(0x3F800000)
     lam = bits.astype(F32)
     lam *= F32(2.0**-25)
-    nan = np.isnan(r4)
-    if nan.any():
-        lam[nan] = np.nan
+    if r4.size and np.isnan(r4.max()):  # max propagates NaN: one pass when there is none
+        lam[np.isnan(r4)] = np.nan
     return lam
 
 
@@ -605,27 +666,53 @@ def _uniform_level(level: np.ndarray) -> int | np.ndarray:
 
 
 def _fetch(tex: np.ndarray, idx: np.ndarray) -> np.ndarray:
-    return np.take(tex, idx).view(np.uint8).reshape(-1, 4)
+    return tex.take(idx).view(np.uint8).reshape(-1, 4)
 
 
 def _weighted_taps(tex: np.ndarray, idxs: tuple, weights: tuple) -> np.ndarray:
-    """``sum_k texel(idxs[k]) * weights[k]`` over the taps in order, (m, 4) float32.
+    """``sum_k texel(idxs[k]) * w_k`` over the taps in order, (m, 4) float32, where
+    ``w_k = weights[k][0] * weights[k][1]`` (float32 product).
 
-    Flat 1-D loops only: the lane weights are repeated per channel and multiplied with the
-    flat (4m,) uint8 texels; a (m, 4) * (m, 1) broadcast runs an inner loop of length 4 and
-    costs ~3x as much.  The float32 operations equal ``texel * w[:, None]`` summed in order.
+    Flat 1-D loops only: the lane weights are spread per channel (``_per_channel``) and
+    multiplied with the flat (4m,) uint8 texels; a (m, 4) * (m, 1) broadcast runs an inner
+    loop of length 4 and costs ~3x as much.  The float32 operations equal
+    ``texel * w[:, None]`` summed in order.
     """
-    m = weights[0].shape[0]
+    m = weights[0][0].shape[0]
     # uint8 -> float32 is exact, so converting before the float32 multiply gives the same
     # products as a mixed-type multiply, and a same-type inner loop is ~1.5x faster.
-    out = np.take(tex, idxs[0]).view(np.uint8).astype(F32)
-    out *= weights[0].repeat(4)
+    out = tex.take(idxs[0]).view(np.uint8).astype(F32)  # (the method: no Python wrapper)
+    out *= _per_channel(*weights[0])
     tmp = np.empty_like(out)
-    for idx, w in zip(idxs[1:], weights[1:], strict=True):
-        tmp[...] = np.take(tex, idx).view(np.uint8)
-        tmp *= w.repeat(4)
+    for idx, (wa, wb) in zip(idxs[1:], weights[1:], strict=True):
+        tmp[...] = tex.take(idx).view(np.uint8)
+        tmp *= _per_channel(wa, wb)
         out += tmp
     return out.reshape(m, 4)
+
+
+def _spread_quads(a: np.ndarray) -> np.ndarray:
+    """Per-quad values (q,) -> per-lane (4q,): lanes 4i..4i+3 get ``a[i]``."""
+    r = np.empty((a.shape[0], 4), dtype=a.dtype)
+    for j in range(4):
+        r[:, j] = a
+    return r.reshape(-1)
+
+
+def _per_channel(a: np.ndarray, b: np.ndarray | None = None) -> np.ndarray:
+    """Flat (4m,) ``a * b`` (or ``a``) with each lane's value repeated for its 4 channels:
+    the product is written into one strided column and copied into the other three
+    (cheaper than ``np.repeat``)."""
+    r = np.empty((a.shape[0], 4), dtype=F32)
+    c0 = r[:, 0]
+    if b is None:
+        c0[...] = a
+    else:
+        np.multiply(a, b, out=c0)
+    r[:, 1] = c0
+    r[:, 2] = c0
+    r[:, 3] = c0
+    return r.reshape(-1)
 
 
 def _sub(a: np.ndarray | None, idx: np.ndarray | None) -> np.ndarray | None:
@@ -649,9 +736,18 @@ def _wrap_coord(s: np.ndarray, mode: int, size: np.float32 | np.ndarray) -> np.n
     return np.fmin(r, F32(1.0) - lo, out=r)
 
 
-def _index(f: np.ndarray, mode: int, size: int | np.ndarray, pot: bool) -> np.ndarray:
-    """Integer texel index from a floored coordinate, wrapped (REPEAT) or clamped."""
-    i = f.astype(np.int32)
+def _index_pair(
+    f: np.ndarray, mode: int, size: int | np.ndarray, pot: bool
+) -> tuple[np.ndarray, np.ndarray]:
+    """``_index(f)`` and ``_index(f + 1)`` (the LINEAR footprint): ``f`` is a small integral
+    float (a floored wrapped coordinate times the size), so ``int(f + 1) == int(f) + 1``."""
+    i0 = f.astype(np.int32)
+    i1 = i0 + 1
+    return _wrap_index(i0, mode, size, pot), _wrap_index(i1, mode, size, pot)
+
+
+def _wrap_index(i: np.ndarray, mode: int, size: int | np.ndarray, pot: bool) -> np.ndarray:
+    """``_index`` on an int32 index (in place)."""
     if mode == REPEAT:
         # WebGL only lets power-of-two textures REPEAT, where the modulo is a bit mask.
         if pot:
@@ -659,6 +755,11 @@ def _index(f: np.ndarray, mode: int, size: int | np.ndarray, pot: bool) -> np.nd
         return np.mod(i, size, out=i)
     np.maximum(i, 0, out=i)
     return np.minimum(i, size - 1, out=i)
+
+
+def _index(f: np.ndarray, mode: int, size: int | np.ndarray, pot: bool) -> np.ndarray:
+    """Integer texel index from a floored coordinate, wrapped (REPEAT) or clamped."""
+    return _wrap_index(f.astype(np.int32), mode, size, pot)
 
 
 def _cube_face(

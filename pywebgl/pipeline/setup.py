@@ -48,12 +48,48 @@ _NEXT = np.array([1, 2, 0])  # edge k runs from vertex _NEXT[k] to vertex _PREV[
 _PREV = np.array([2, 0, 1])
 
 
+SMALL_WINDOW = 16  # at most this many vertices: Python floats (_to_window_small)
+_BIG = float(1 << 50)  # |window coordinate| * ONE beyond this: the NumPy path
+
+
+def _to_window_small(position, vx, vy, vw, vh, n, f) -> WindowVertices | None:
+    """``to_window`` for a few vertices with Python floats (IEEE doubles: the same
+    operations in the same order give the same values); None (use NumPy) when a vertex
+    is not finite, has w <= 0 or is far outside (int64 snapping)."""
+    sx, sy = vw * 0.5, vh * 0.5
+    sz, oz = (f - n) * 0.5, (n + f) * 0.5
+    xs, ys, zs, iws, fxs, fys = [], [], [], [], [], []
+    for px, py, pz, w in position.tolist():
+        if not w > 0.0:
+            return None
+        inv_w = 1.0 / w
+        x = vx + (px * inv_w + 1.0) * sx
+        y = vy + (py * inv_w + 1.0) * sy
+        if not (-_BIG < x < _BIG and -_BIG < y < _BIG):  # also NaN and inf
+            return None
+        xs.append(x)
+        ys.append(y)
+        zs.append(pz * inv_w * sz + oz)
+        iws.append(inv_w)
+        fxs.append(round(x * ONE))  # half to even, as np.rint
+        fys.append(round(y * ONE))
+    # window z is float32 (see to_window)
+    z = np.array(zs, np.float32).astype(np.float64)
+    fxy = np.array([fxs, fys], np.int64)
+    xyw = np.array([xs, ys, iws], np.float64)
+    return WindowVertices(fxy[0], fxy[1], xyw[0], xyw[1], z, xyw[2])
+
+
 def to_window(
     position: np.ndarray, viewport: tuple[int, int, int, int], depth_range: tuple[float, float]
 ) -> WindowVertices:
     """Clip coordinates (n, 4) -> window coordinates (ES 2.0.25 section 2.12.1)."""
     vx, vy, vw, vh = (float(v) for v in viewport)
     n, f = (float(v) for v in depth_range)
+    if position.shape[0] <= SMALL_WINDOW:
+        small = _to_window_small(position, vx, vy, vw, vh, n, f)
+        if small is not None:
+            return small
     w = position[:, 3]
     with np.errstate(divide="ignore", invalid="ignore"):
         inv_w = 1.0 / w
@@ -80,8 +116,10 @@ def clip_rect(state: FixedFunctionState, width: int, height: int) -> tuple[int, 
     The scissor test (ES 2.0.25 section 4.1.2) is a pure rectangle test, so applying it at
     rasterization gives the same results as testing each fragment later.
     """
-    vx, vy, vw, vh = (int(v) for v in state.viewport)
-    x0, y0, x1, y1 = max(vx, 0), max(vy, 0), min(vx + vw, width), min(vy + vh, height)
+    vx, vy, vw, vh = state.viewport
+    vx, vy = int(vx), int(vy)
+    x0, y0 = max(vx, 0), max(vy, 0)
+    x1, y1 = min(vx + int(vw), width), min(vy + int(vh), height)
     if state.scissor.enabled:
         sx, sy, sw, sh = (int(v) for v in state.scissor.box)
         x0, y0 = max(x0, sx), max(y0, sy)
@@ -114,6 +152,150 @@ def _empty(kind: int, draw_id: int) -> PrimitiveSetup:
     )
 
 
+def slot_row(edges, bbox) -> tuple[tuple, int, int]:
+    """One triangle's column of the raster table (``rasterize._raster_table``) from its
+    three edges (a, b, c) and bbox (x0, y0, x1, y1), Python ints: (column, first row, rows)."""
+    x0, y0, x1, y1 = bbox
+    lo = []
+    hi = []
+    for a, b, c in edges:
+        if a > 0:
+            lo.append((b * ONE, b * HALF + c + a * HALF, a * ONE))
+        elif a < 0:
+            hi.append((b * ONE, b * HALF + c + a * HALF, -a * ONE))
+        else:  # horizontal edge: rows with B*py + C >= 0 only
+            bb, cc = b * ONE, b * HALF + c
+            if bb > 0:
+                y0 = max(y0, -(cc // bb))
+            else:
+                y1 = min(y1, cc // -bb)
+    (b1, c1, d1), (b2, c2, d2) = lo[0], lo[-1]
+    (b3, c3, d3), (b4, c4, d4) = hi[0], hi[-1]
+    n = y1 - y0 + 1 if (x1 >= x0 and y1 >= y0) else 0
+    return (b1, b2, b3, b4, c1, c2, c3, c4, d1, d2, d3, d4, x0, x1), y0, n
+
+
+def raster_table_small(cols: list, ys: list, ns: list) -> tuple:
+    """The cached form of ``_raster_table`` from ``slot_row`` results."""
+    yn = np.array([ys, ns], np.int64)
+    return np.array(cols, np.int64).T, yn[0], yn[1]
+
+
+SMALL_SETUP = 4  # at most this many triangles: set up with Python scalars (_setup_small)
+
+
+def _setup_small(
+    prims: PrimitiveBatch,
+    win: WindowVertices,
+    state: FixedFunctionState,
+    rect: tuple[int, int, int, int],
+    depth_bits: int,
+    top_is_high_y: bool,
+) -> PrimitiveSetup | None:
+    """``setup_triangles`` for a few unclipped triangles with Python ints and floats: the
+    same integer results and the same IEEE double operations in the same order (Python
+    floats are doubles; ints are exact where int64 is), so the setup is identical, without
+    the fixed cost of ~60 NumPy calls.  None when some primitive was clipped into pieces."""
+    prim_l = prims.prim.tolist()
+    if len(set(prim_l)) != len(prim_l):
+        return None
+    verts = prims.verts
+    vl = verts.tolist()
+    if win.fx.shape[0] <= 64:  # few vertices: index Python lists
+        fx, fy, fz = win.fx.tolist(), win.fy.tolist(), win.z.tolist()
+        xl = [[fx[v] for v in tv] for tv in vl]
+        yl = [[fy[v] for v in tv] for tv in vl]
+        zl = [[fz[v] for v in tv] for tv in vl]
+    else:
+        xl = win.fx.take(verts).tolist()
+        yl = win.fy.take(verts).tolist()
+        zl = win.z.take(verts).tolist()
+    ccw_front = state.front_face == gl.CCW
+    cull = state.cull_face if state.cull_face_enabled else None
+    offset = None
+    if state.polygon_offset_fill:
+        factor, units = state.polygon_offset
+        offset = (float(factor), depth_unit(depth_bits) * float(units))
+    x0r, y0r, x1r, y1r = rect
+    out_v, out_prim, out_front, out_p, out_e, out_b, out_r, out_yn = ([] for _ in range(8))
+    for j, (v0, v1, v2) in enumerate(vl):
+        (xa, xb, xc), (ya, yb, yc), (za, zb, zc) = xl[j], yl[j], zl[j]
+        area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
+        if area == 0:
+            continue
+        front = (area > 0) == ccw_front
+        if cull is not None and (front if cull == gl.FRONT else (cull != gl.BACK or not front)):
+            continue  # FRONT_AND_BACK culls every polygon
+        if area < 0:  # counter-clockwise: swap vertices 1 and 2
+            v1, v2, xb, xc, yb, yc, zb, zc = v2, v1, xc, xb, yc, yb, zc, zb
+            area = -area
+        af = float(area)  # int64 numerators / float64 area, as NumPy divides them
+        # edge k is opposite vertex k: (1 -> 2), (2 -> 0), (0 -> 1)
+        e = []
+        bary = []
+        for k, (xs, ys, xe, ye) in enumerate(
+            ((xb, yb, xc, yc), (xc, yc, xa, ya), (xa, ya, xb, yb))
+        ):
+            dx = xe - xs
+            dy = ye - ys
+            c = dy * xs - dx * ys
+            owner = (dx < 0) if top_is_high_y else (dx > 0)
+            top_left = dy < 0 or (dy == 0 and owner)
+            e.append((-dy, dx, c if top_left else c - 1))
+            if k:
+                bary.append(((HALF * (dx - dy) + c) / af, (-ONE * dy) / af, (ONE * dx) / af))
+        (p0, p1, p2), (p3, p4, p5) = bary
+        dz1 = zb - za
+        dz2 = zc - za
+        p6 = za + dz1 * p0 + dz2 * p3
+        p7 = dz1 * p1 + dz2 * p4
+        p8 = dz1 * p2 + dz2 * p5
+        if offset is not None:
+            a7, a8 = abs(p7), abs(p8)
+            m = a7 if (a7 >= a8 or a7 != a7) else a8  # np.maximum (NaN propagates)
+            p6 += m * offset[0] + offset[1]
+        xmin, xmax = min(xa, xb, xc), max(xa, xb, xc)
+        ymin, ymax = min(ya, yb, yc), max(ya, yb, yc)
+        box = (
+            max(-((HALF - xmin) // ONE), x0r),
+            max(-((HALF - ymin) // ONE), y0r),
+            min((xmax - HALF) // ONE, x1r - 1),
+            min((ymax - HALF) // ONE, y1r - 1),
+        )
+        col, y0, n = slot_row(e, box)  # the rasterizer's table (rasterize._raster_table)
+        out_v.append((v0, v1, v2))
+        out_prim.append(prim_l[j])
+        out_front.append(front)
+        out_p.append((p0, p1, p2, p3, p4, p5, p6, p7, p8))
+        out_e.append((*e[0], *e[1], *e[2]))
+        out_b.append(box)
+        out_r.append(col)
+        out_yn.append((y0, n))
+    t = len(out_v)
+    if t == 0:
+        return _empty(KIND_TRIANGLE, prims.draw_id)
+    # (t, k) arrays from lists of tuples, transposed where (k, t) is wanted (NumPy parses
+    # deeper nested lists slowly)
+    ptab = np.array(out_p, np.float64)  # (t, 9)
+    yn = np.array(out_yn, np.int64).T
+    edges = np.array(out_e, np.int64).reshape(t, 3, 3).transpose(1, 2, 0)
+    setup = PrimitiveSetup(
+        KIND_TRIANGLE,
+        np.array(out_v, np.int64),
+        prims.prim if t == len(vl) else np.array(out_prim, np.int64),
+        np.array(out_front, bool),
+        np.ascontiguousarray(ptab.T),
+        edges=np.ascontiguousarray(edges),
+        bbox=np.array(out_b, np.int64),
+        draw_id=prims.draw_id,
+    )
+    d = setup.__dict__
+    d["_plane_table"] = ptab.reshape(t, 3, 3)  # interpolate._plane_table
+    d["_front_all"] = out_front[0] if len(set(out_front)) == 1 else None  # _uniform_front
+    d["_raster"] = (np.array(out_r, np.int64).T, yn[0], yn[1])  # rasterize._raster_table
+    return setup
+
+
 def setup_triangles(
     prims: PrimitiveBatch,
     win: WindowVertices,
@@ -129,6 +311,10 @@ def setup_triangles(
     """
     if prims.verts.shape[0] == 0:
         return _empty(KIND_TRIANGLE, prims.draw_id)
+    if prims.verts.shape[0] <= SMALL_SETUP:
+        small = _setup_small(prims, win, state, rect, depth_bits, top_is_high_y)
+        if small is not None:
+            return small
     # channel-major (3, t) arrays: every NumPy loop runs along the triangles
     V = np.ascontiguousarray(prims.verts.T)
     X = win.fx[V]

@@ -68,7 +68,7 @@ from pywebgl.pipeline.interpolate import (
     _const,
     build_fragments,
     make_quads,
-    plane_z,
+    plane_z_keys,
     quantize_depth,
     single_primitive,
 )
@@ -348,7 +348,7 @@ class SoftwareRenderer:
             if zq is None:
                 if px is None:
                     py, px = _split_sorted(touched, width)
-                zq = quantize_depth(plane_z(ctx.setup, tri, px, py), bits)
+                zq = plane_z_keys(ctx.setup, tri, px, py, bits)
             views.set_depth(touched, depth_from_keys(zq, bits))
         if not any(state.color_mask):
             return  # depth only: the pixels keep their colour and its owner
@@ -445,19 +445,19 @@ class SoftwareRenderer:
             if direct:
                 zq = None
                 if mode != "last":
-                    zq = quantize_depth(plane_z(setup, tri, cov.px, cov.py), bits)
+                    zq = plane_z_keys(setup, tri, cov.px, cov.py, bits)
                 parts.append((pix, tri, cov.px, cov.py, zq))
                 total += pix.shape[0]
                 continue
             if mode in ("last", "last_passing"):
                 if mode == "last_passing":
-                    zq = quantize_depth(plane_z(setup, tri, cov.px, cov.py), bits)
+                    zq = plane_z_keys(setup, tri, cov.px, cov.py, bits)
                     db = stored_depth_keys(views.get_depth(pix), bits)
                     ok = compare(ctx.call.state.depth_func, zq, db)
                     pix, tri = pix[ok], tri[ok]
                 key = top - tri
             else:
-                zq = quantize_depth(plane_z(setup, tri, cov.px, cov.py), bits)
+                zq = plane_z_keys(setup, tri, cov.px, cov.py, bits)
                 if mode in ("greater", "gequal"):
                     zq = zmax - zq
                 order = tri if mode in ("less", "greater") else top - tri

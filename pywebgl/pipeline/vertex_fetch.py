@@ -27,6 +27,8 @@ _TYPES: dict[int, tuple[str, int, int, bool]] = {
     gl.FLOAT: ("<f4", 4, 32, True),
 }
 
+_DEFAULTS = np.array([0.0, 0.0, 0.0, 1.0], np.float32)
+
 
 def unique_vertices(
     count: int, first: int, indices: np.ndarray | None
@@ -68,14 +70,15 @@ def fetch_attribute(
         ok = (offs >= 0) & (offs < data.nbytes)  # the API validates; never read out of range
         raw_bytes = np.where(ok, np.take(data, np.clip(offs, 0, max(data.nbytes - 1, 0))), 0)
         raw = np.ascontiguousarray(raw_bytes.astype(np.uint8)).view(dtype).reshape(n, size)
-    vals = raw.astype(np.float32)
     if source.normalized and source.type != gl.FLOAT:
+        vals = raw.astype(np.float32)
         denom = np.float32(2**bits - 1)
         vals = (2.0 * vals + 1.0) / denom if signed else vals / denom
+    else:  # the assignment converts exactly as astype(float32) does
+        vals = raw
     out[:, :size] = vals
     if size < 4:
-        out[:, size:3] = 0.0
-        out[:, 3] = 1.0
+        out[:, size:] = _DEFAULTS[size:]  # (0, 0, 0, 1) for the missing components
     return out
 
 
