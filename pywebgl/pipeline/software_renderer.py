@@ -122,6 +122,20 @@ def _split_sorted(pix: np.ndarray, width: int) -> tuple[np.ndarray, np.ndarray]:
     return py, px
 
 
+def _by_primitive(tri: np.ndarray, *lanes: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Resolved winners (distinct pixels, independent lanes) regrouped by primitive, stable,
+    when they alternate between primitives (pixel order over a mesh): shading chunks then
+    hold runs of one primitive, interpolated with scalar plane coefficients instead of
+    per-lane gathers.  The output is unchanged — lanes are shaded independently and write
+    distinct pixels, so their order does not matter."""
+    m = tri.shape[0]
+    if m < 2048 or np.count_nonzero(tri[1:] != tri[:-1]) < (m >> 11) + 8:
+        return (tri, *lanes)
+    small = tri.astype(np.int16) if int(tri.max()) < 32768 else tri  # radix sort
+    order = np.argsort(small, kind="stable")
+    return tuple(a.take(order) for a in (tri, *lanes))
+
+
 class SoftwareRenderer:
     """Renders DrawCalls into RenderTargets in place.
 
@@ -411,6 +425,7 @@ class SoftwareRenderer:
             return
         if px is None:
             py, px = _split_sorted(pix, width)
+        tri, px, py, pix = _by_primitive(tri, px, py, pix)
         step = self.chunk
         for s in range(0, tri.shape[0], step):
             e = s + step
@@ -524,6 +539,10 @@ class SoftwareRenderer:
             return
         # winners stay in pixel order (framebuffer locality)
         py, px = _split_sorted(touched, width)
+        if zq is None:
+            tri, px, py, touched = _by_primitive(tri, px, py, touched)
+        else:
+            tri, px, py, touched, zq = _by_primitive(tri, px, py, touched, zq)
         step = self.chunk
         for s in range(0, tri.shape[0], step):
             e = s + step
