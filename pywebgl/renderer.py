@@ -8,6 +8,9 @@ errors.  After a call has passed validation the context hands the renderer plain
 * ``draw(DrawCall)``
 * ``read_pixels(target, x, y, width, height) -> uint8 (height, width, 4)`` rows bottom-up
   (the context converts to the requested format/type and packs into the caller's array)
+* ``read_pixels_into(target, x, y, width, height, out)`` (optional): the same pixels, for a
+  rectangle wholly inside the colour attachment, written into ``out`` (a view of the caller's
+  array) instead of a new array.  ``read_pixels`` must return a new array the caller may keep.
 * ``flush()`` (optional): finish deferred work.  A renderer may defer the effects of draws
   (the software renderer defers colour) as long as its own ``clear``/``read_pixels``/``draw``
   see them; the context calls ``flush()`` before it reads or changes storage itself

@@ -180,6 +180,14 @@ class SoftwareRenderer:
         self.flush()
         return fb_read_pixels(target, x, y, width, height)
 
+    def read_pixels_into(
+        self, target: RenderTarget, x: int, y: int, width: int, height: int, out: np.ndarray
+    ) -> None:
+        """``read_pixels`` of a rectangle inside the colour attachment, written into ``out``
+        (a (height, width, 4) uint8 view of the caller's array) without an extra copy."""
+        self.flush()
+        out[...] = target.color[y : y + height, x : x + width]
+
     def flush(self) -> None:
         """Shade and write the colour of deferred draws (no-op when nothing is pending)."""
         pending = self._pending

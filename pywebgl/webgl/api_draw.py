@@ -301,6 +301,18 @@ class DrawAPI:
         if pixels_arr is not None and pixels_arr.nbytes < F.required_bytes(w, h, 4, align):
             self._error(E.INVALID_OPERATION, "readPixels: pixels too small")
             return None
+        if pixels_arr is not None and w and h and pixels_arr.flags.c_contiguous:
+            into = getattr(self.renderer, "read_pixels_into", None)
+            x0, y0 = max(xi, 0), max(yi, 0)
+            x1, y1 = min(xi + w, target.width), min(yi + h, target.height)
+            if into is not None and x1 > x0 and y1 > y0:  # straight into the caller's rows
+                stride = F.row_stride(w, 4, align)
+                view = np.lib.stride_tricks.as_strided(
+                    pixels_arr.reshape(-1), shape=(h, w, 4), strides=(stride, 4, 1),
+                    writeable=True,
+                )  # fmt: skip
+                into(target, x0, y0, x1 - x0, y1 - y0, view[y0 - yi : y1 - yi, x0 - xi : x1 - xi])
+                return pixels
         block, (x0, y0, x1, y1) = self._read_block(target, xi, yi, w, h)
         if pixels_arr is None:
             try:
@@ -311,6 +323,8 @@ class DrawAPI:
                 self._error(E.OUT_OF_MEMORY, "readPixels: result too large")
                 return None
             if block is not None:
+                if block.shape == out.shape:  # the renderer's new array is the result
+                    return block
                 out[y0 - yi : y1 - yi, x0 - xi : x1 - xi] = block
             return out
         if block is not None and w and h:
