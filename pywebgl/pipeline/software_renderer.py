@@ -463,7 +463,8 @@ class SoftwareRenderer:
         direct = ctx.disjoint and not ctx.quads and mode != "last_passing"
         parts: list[tuple] = []
         for cov in rasterize(setup, ctx.rect, max(self.chunk, 65536)):
-            pix = cov.py * width + cov.px
+            pix = cov.py * width
+            pix += cov.px
             tri = cov.tri
             if direct:
                 zq = None
@@ -480,11 +481,11 @@ class SoftwareRenderer:
                     pix, tri = pix[ok], tri[ok]
                 key = top - tri
             else:
-                zq = plane_z_keys(setup, tri, cov.px, cov.py, bits)
+                key = plane_z_keys(setup, tri, cov.px, cov.py, bits)  # a new array: reused
                 if mode in ("greater", "gequal"):
-                    zq = zmax - zq
-                order = tri if mode in ("less", "greater") else top - tri
-                key = (zq << _PRIM_BITS) | order
+                    np.subtract(zmax, key, out=key)
+                np.left_shift(key, _PRIM_BITS, out=key)
+                key |= tri if mode in ("less", "greater") else top - tri
             if pix.shape[0] == 0:
                 continue
             if ctx.disjoint:  # no pixel is covered twice: the key is the winner
