@@ -93,13 +93,18 @@ def scene_description(name: str) -> str:
     return text
 
 
+ALL_SCENES = [f"lesson{k:02d}" for k in range(1, 17)] + ["layers"]
+
+
 def check_scene_name(name: str) -> str:
-    if name == "layers":
+    if name in ("layers", "all"):
         return name
     digits = name.removeprefix("lesson")
     if digits.isdigit() and 1 <= int(digits) <= 16:
         return f"lesson{int(digits):02d}"
-    raise argparse.ArgumentTypeError(f"unknown scene {name!r} (lesson1..lesson16 or layers)")
+    raise argparse.ArgumentTypeError(
+        f"unknown scene {name!r} (lesson1..lesson16, layers, or all)"
+    )
 
 
 @dataclass
@@ -435,8 +440,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--frames", type=int, default=20, help="timed frames per scene (default 20)")
     ap.add_argument("--warmup", type=int, default=3, help="untimed frames first (default 3)")
     ap.add_argument("--scenes", nargs="+", type=check_scene_name, default=DEFAULT_SCENES,
-                    metavar="NAME", help="lessonNN (1-16) and/or layers; default: "
-                    + " ".join(DEFAULT_SCENES))  # fmt: skip
+                    metavar="NAME", help="lessonNN (1-16) and/or layers, or all (the 16 "
+                    "lessons and layers); default: " + " ".join(DEFAULT_SCENES))  # fmt: skip
     ap.add_argument("--assets", metavar="DIR",
                     help="load the original lesson assets from DIR (default: built-in)")
     ap.add_argument("--no-mesa", action="store_true", help="skip the Mesa comparison")
@@ -448,6 +453,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="where the last frame of each scene/backend is saved as PNG")
     ap.add_argument("--worker", choices=MESA_DRIVERS, help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if "all" in args.scenes:
+        args.scenes = list(dict.fromkeys(ALL_SCENES + [n for n in args.scenes if n != "all"]))
     if args.frames < 1 or args.warmup < 1:
         ap.error("--frames and --warmup must be at least 1")
     if args.assets and not Path(args.assets).is_dir():
