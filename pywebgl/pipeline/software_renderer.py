@@ -66,6 +66,8 @@ from pywebgl.pipeline.framebuffer import depth_from_keys, depth_key_max, stored_
 from pywebgl.pipeline.framebuffer import read_pixels as fb_read_pixels
 from pywebgl.pipeline.interpolate import (
     _const,
+    _const_bool,
+    _uniform_front,
     build_fragments,
     make_quads,
     plane_z_keys,
@@ -122,6 +124,14 @@ def _split_sorted(pix: np.ndarray, width: int) -> tuple[np.ndarray, np.ndarray]:
     return py, px
 
 
+def _take_rows(a: np.ndarray, sel: np.ndarray) -> np.ndarray:
+    """Rows ``sel`` of a lane array; a broadcast of one row (a lane-constant shader output)
+    stays a broadcast."""
+    if a.ndim and a.shape[0] and a.strides[0] == 0:
+        return np.broadcast_to(a[0], (sel.shape[0], *a.shape[1:]))
+    return a.take(sel, axis=0)
+
+
 def _by_primitive(tri: np.ndarray, *lanes: np.ndarray) -> tuple[np.ndarray, ...]:
     """Resolved winners (distinct pixels, independent lanes) regrouped by primitive, stable,
     when they alternate between primitives (pixel order over a mesh): shading chunks then
@@ -165,6 +175,7 @@ class SoftwareRenderer:
         # (FragmentBatch), "shaded" (FragmentOutput).  None costs nothing.
         self.tracer = None
         self._scratch: np.ndarray | None = None
+        self._stamp: np.ndarray | None = None  # int32 image for _distinct
         self._sampler_cache: dict = {}
         self.stats = {"draws": 0, "fragments_rasterized": 0, "fragments_shaded": 0}
 
@@ -438,6 +449,16 @@ class SoftwareRenderer:
         for s in range(0, tri.shape[0], step):
             e = s + step
             self._shade_resolved(ctx, tri[s:e], px[s:e], py[s:e], None, None, pix[s:e])
+
+    def _distinct(self, pix: np.ndarray, size: int) -> bool:
+        """Whether the flat pixel indices are pairwise distinct: lane i writes i into a stamp
+        image; a pixel hit twice keeps only its last lane's number (no sort, no reset)."""
+        stamp = self._stamp
+        if stamp is None or stamp.shape[0] < size:
+            stamp = self._stamp = np.zeros(size, np.int32)
+        lanes = np.arange(pix.shape[0], dtype=np.int32)
+        stamp[pix] = lanes
+        return bool((stamp.take(pix) == lanes).all())
 
     def _scratch_for(self, size: int) -> np.ndarray:
         s = self._scratch
@@ -753,18 +774,28 @@ class SoftwareRenderer:
         width = ctx.views.width
         pix = batch.py * width
         pix += batch.px
-        if batch.z is not None:
-            zq = quantize_depth(batch.z, ctx.views.target.depth_bits)
-        else:  # no depth test: the depth value is never read (a read-only constant)
-            zq = _const("zq0", pix.shape[0], (), np.int64, 0)
         front, color = batch.front_facing, out.color
-        if sel is not None:
-            pix, zq, front, color = pix[sel], zq[sel], front[sel], color[sel]
+        if sel is not None:  # gathers of the live lanes; constants are rebuilt, not gathered
+            k = sel.shape[0]
+            if k == 0:
+                return
+            pix = pix.take(sel)
+            fa = _uniform_front(ctx.setup)
+            front = front.take(sel) if fa is None else _const_bool(k, fa)
+            color = _take_rows(color, sel)
         k = pix.shape[0]
         if k == 0:
             return
+        if batch.z is not None:
+            z = batch.z if sel is None else batch.z.take(sel)
+            zq = quantize_depth(z, ctx.views.target.depth_bits)
+        else:  # no depth test: the depth value is never read (a read-only constant)
+            zq = _const("zq0", k, (), np.int64, 0)
         state = ctx.call.state
         if distinct or single_primitive(batch.tri) is not None:  # one primitive: no overlaps
+            apply_fragment_ops(ctx.views, state, pix, zq, front, color)
+            return
+        if self._distinct(pix, ctx.views.width * ctx.views.target.height):
             apply_fragment_ops(ctx.views, state, pix, zq, front, color)
             return
         # layers: rank each fragment among the earlier fragments on its pixel
@@ -773,9 +804,6 @@ class SoftwareRenderer:
         new_group = np.empty(k, bool)
         new_group[0] = True
         np.not_equal(sp[1:], sp[:-1], out=new_group[1:])
-        if new_group.all():
-            apply_fragment_ops(ctx.views, state, pix, zq, front, color)
-            return
         starts = np.flatnonzero(new_group)
         group_start = np.repeat(starts, np.diff(np.r_[starts, k]))
         rank = np.empty(k, np.int64)
