@@ -139,8 +139,12 @@ def _by_primitive(tri: np.ndarray, *lanes: np.ndarray) -> tuple[np.ndarray, ...]
     per-lane gathers.  The output is unchanged — lanes are shaded independently and write
     distinct pixels, so their order does not matter."""
     m = tri.shape[0]
-    if m < 2048 or np.count_nonzero(tri[1:] != tri[:-1]) < (m >> 11) + 8:
+    if m < 2048:
         return (tri, *lanes)
+    if (int(tri.max()) - int(tri.min()) + 1) << 8 > m:
+        return (tri, *lanes)  # many small primitives: runs would stay short, not worth a sort
+    if np.count_nonzero(tri[1:] != tri[:-1]) < (m >> 11) + 8:
+        return (tri, *lanes)  # already in long runs
     small = tri.astype(np.int16) if int(tri.max()) < 32768 else tri  # radix sort
     order = np.argsort(small, kind="stable")
     return tuple(a.take(order) for a in (tri, *lanes))
