@@ -315,6 +315,8 @@ class DrawAPI:
                 return pixels
         block, (x0, y0, x1, y1) = self._read_block(target, xi, yi, w, h)
         if pixels_arr is None:
+            if block is not None and block.shape == (h, w, 4):
+                return block  # the renderer's new array is the result
             try:
                 if w * h * 4 > _MAX_READ_BYTES:
                     raise MemoryError
@@ -323,8 +325,6 @@ class DrawAPI:
                 self._error(E.OUT_OF_MEMORY, "readPixels: result too large")
                 return None
             if block is not None:
-                if block.shape == out.shape:  # the renderer's new array is the result
-                    return block
                 out[y0 - yi : y1 - yi, x0 - xi : x1 - xi] = block
             return out
         if block is not None and w and h:
