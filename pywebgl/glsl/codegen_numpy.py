@@ -202,10 +202,10 @@ def _idiv(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def _vop(f: np.ufunc, a: Any, b: Any) -> Any:
     """``f(a, b)`` for a float vector result: with many lanes, computed one component at a
-    time (long passes over the lanes) into a fresh (k, N) array instead of NumPy's
-    broadcasting (k, N) loop with an N-element inner loop.  The same float32 ufunc on the
-    same operands in the same order, so the values are identical (bit for bit; see below for
-    NaNs)."""
+    time (long passes over the lanes, one ufunc call in C order over the transposed views)
+    into a fresh (k, N) array instead of NumPy's broadcasting (k, N) loop with an N-element
+    inner loop.  The same float32 ufunc on the same operands in the same order, so the
+    values are identical (bit for bit; see below for NaNs)."""
     if (isinstance(a, (np.ndarray, F32)) and isinstance(b, (np.ndarray, F32))
             and a.dtype == F32 and b.dtype == F32 and a.ndim in (0, 2) and b.ndim in (0, 2)
             and (a.ndim or b.ndim)):
@@ -216,10 +216,9 @@ def _vop(f: np.ufunc, a: Any, b: Any) -> Any:
         if (k >= _VOP_MIN_LANES and 1 < w <= 4 and sa[0] in (1, k) and sb[0] in (1, k)
                 and sa[1] in (1, w) and sb[1] in (1, w)):
             out = np.empty((k, w), dtype=F32)
-            for c in range(w):
-                ac = a if not a.ndim else a[:, c if sa[1] > 1 else 0]
-                bc = b if not b.ndim else b[:, c if sb[1] > 1 else 0]
-                f(ac, bc, out=out[:, c])
+            # one call over the transposed (N, k) views in C order: the inner loop runs
+            # along the lanes (strided), component after component
+            f(a.T, b.T, out=out.T, order="C")
             if not np.isnan(out.min()):
                 return out
             # NaN results: NumPy's loops may pick either NaN operand (sign/payload) depending
@@ -270,6 +269,39 @@ def _scal(kind: str, a: np.ndarray) -> np.ndarray:
     return _cv(_flat(a)[:, 0], kind)
 
 
+class _VopArg:
+    """``_vop(f, a, b)`` as a float vector constructor argument, left for ``_vec`` to
+    write column by column straight into the constructed vector (one copy fewer)."""
+
+    __slots__ = ("a", "b", "f")
+
+    def __init__(self, f: np.ufunc, a: Any, b: Any) -> None:
+        self.f, self.a, self.b = f, a, b
+
+
+def _vop_into(p: _VopArg, out: np.ndarray, c: int, w: int) -> bool:
+    """Write the first ``w`` columns of ``_vop(p.f, p.a, p.b)`` into ``out[:, c:c + w]`` when
+    ``_vop`` would take its column-by-column path with ``out``'s lane count (the same ufunc
+    calls on the same operands, so the same values); False when it would not."""
+    a, b = p.a, p.b
+    if not (isinstance(a, (np.ndarray, F32)) and isinstance(b, (np.ndarray, F32))
+            and a.dtype == F32 and b.dtype == F32 and a.ndim in (0, 2) and b.ndim in (0, 2)
+            and (a.ndim or b.ndim)):
+        return False
+    sa = a.shape if a.ndim else (1, 1)
+    sb = b.shape if b.ndim else (1, 1)
+    k = max(sa[0], sb[0])
+    vw = max(sa[1], sb[1])
+    if not (k == out.shape[0] and k >= _VOP_MIN_LANES and 1 < vw <= 4 and sa[0] in (1, k)
+            and sb[0] in (1, k) and sa[1] in (1, vw) and sb[1] in (1, vw) and w <= vw):
+        return False
+    if w < vw:  # the constructor keeps the first w components
+        a = a[:, :w] if a.ndim and sa[1] > 1 else a
+        b = b[:, :w] if b.ndim and sb[1] > 1 else b
+    p.f(a.T, b.T, out=out[:, c:c + w].T, order="C")  # as in _vop
+    return True
+
+
 def _vec(kind: str, n: int, *args: np.ndarray) -> np.ndarray:
     if len(args) == 1 and args[0].ndim == 1:
         a = _cv(args[0], kind)
@@ -291,6 +323,48 @@ def _vec(kind: str, n: int, *args: np.ndarray) -> np.ndarray:
                 out[:, c + j] = p[:, j]
         c += w
     return out
+
+
+def _vecv(kind: str, n: int, *args: Any) -> np.ndarray:
+    """``_vec`` with ``_VopArg`` arguments (float vectors only): those written in place by
+    ``_vop_into``.  A NaN anywhere in the result sends the whole constructor down the
+    ordinary path (``_vop`` then picks its NaN-exact loop), so the values are ``_vec``'s."""
+    parts = [a if type(a) is _VopArg else _flat(_cv(a, kind)) for a in args]
+    widths = [max(_vwidth(p.a), _vwidth(p.b)) if type(p) is _VopArg else p.shape[1]
+              for p in parts]
+    lanes = [max(_vlanes(p.a), _vlanes(p.b)) if type(p) is _VopArg else p.shape[0]
+             for p in parts]
+    k = max(lanes)
+    if kind == "float" and k >= _VOP_MIN_LANES:
+        out = np.empty((k, n), dtype=F32)
+        c = 0
+        ok = True
+        for p, pw in zip(parts, widths, strict=True):
+            w = min(pw, n - c)
+            if w <= 0:
+                break
+            if type(p) is _VopArg:
+                if not _vop_into(p, out, c, w):
+                    ok = False
+                    break
+            elif p.dtype != F32:
+                ok = False
+                break
+            else:
+                for j in range(w):
+                    out[:, c + j] = p[:, j]
+            c += w
+        if ok and not np.isnan(out.min()):
+            return out
+    return _vec(kind, n, *(_vop(a.f, a.a, a.b) if type(a) is _VopArg else a for a in args))
+
+
+def _vwidth(a: Any) -> int:
+    return a.shape[1] if isinstance(a, np.ndarray) and a.ndim == 2 else 1
+
+
+def _vlanes(a: Any) -> int:
+    return a.shape[0] if isinstance(a, np.ndarray) and a.ndim >= 1 else 1
 
 
 def _mat(c: int, *args: np.ndarray) -> np.ndarray:
@@ -446,6 +520,34 @@ def _helpers() -> dict[str, Any]:
 
 
 _VOP_UFUNC = {"+": "np.add", "-": "np.subtract", "*": "np.multiply", "/": "np.divide"}
+
+
+def _pure(e: ast.Expr) -> bool:
+    """No side effects and no call: literals, names, fields/swizzles, indexing, arithmetic."""
+    if e.const is not None or isinstance(e, (ast.IntLit, ast.FloatLit, ast.BoolLit, ast.Ident)):
+        return True
+    if isinstance(e, ast.Field):
+        return _pure(e.base)
+    if isinstance(e, ast.Index):
+        return _pure(e.base) and _pure(e.index)
+    if isinstance(e, ast.Binary):
+        return _pure(e.left) and _pure(e.right)
+    return False
+
+
+def _one_call(code: str, head: str) -> bool:
+    """``code`` is one call ``head...)`` as a whole (its first parenthesis closes at the end)."""
+    if not (code.startswith(head) and code.endswith(")")):
+        return False
+    depth = 0
+    for i, ch in enumerate(code):
+        if ch == "(":
+            depth += 1
+        elif ch == ")":
+            depth -= 1
+            if depth == 0:
+                return i == len(code) - 1
+    return False
 
 # ------------------------------------------------------------------------- value helpers --
 
@@ -771,6 +873,13 @@ class Emitter:
         if t.is_matrix:
             return f"_mat({t.size}, {', '.join(args)})"
         if t.is_vector:
+            if t.kind == "float" and all(_pure(a) for a in e.args):
+                # float vector arithmetic written straight into the result (``_vecv``);
+                # side-effect-free arguments only, as the ufunc then runs after all of them
+                fused = [f"_VopArg({s[5:]}" if isinstance(a, ast.Binary) and _one_call(s, "_vop(")
+                         else s for a, s in zip(e.args, args, strict=True)]
+                if fused != args:
+                    return f"_vecv({t.kind!r}, {t.size}, {', '.join(fused)})"
             return f"_vec({t.kind!r}, {t.size}, {', '.join(args)})"
         a0 = e.args[0].type
         if a0 == t:

@@ -288,19 +288,27 @@ def blend_lane_major(state: FixedFunctionState) -> bool:
     )
 
 
-def _spread(a: np.ndarray) -> np.ndarray:
-    """Flat (4k,) array with each of the k values of ``a`` repeated for its 4 channels."""
-    r = np.empty((a.shape[0], 4), dtype=a.dtype)
-    c0 = r[:, 0]
-    c0[...] = a
-    r[:, 1] = c0
-    r[:, 2] = c0
-    r[:, 3] = c0
-    return r.reshape(-1)
+class _LaneAlpha:
+    """A per-lane factor (k,) used for all four channels of the lane (an alpha factor)."""
+
+    __slots__ = ("a",)
+
+    def __init__(self, a: np.ndarray) -> None:
+        self.a = a
+
+
+def _lane_term(x: np.ndarray, f: _LaneAlpha) -> np.ndarray:
+    """``x * _spread(f.a)`` for flat lane-major ``x`` (4k,): one ufunc call over the (4, k)
+    transposed view in C order (inner loop along the lanes), no spread copy; the same
+    float32 products."""
+    out = np.empty_like(x)
+    np.multiply(x.reshape(-1, 4).T, f.a, out=out.reshape(-1, 4).T, order="C")
+    return out
 
 
 def _lane_factor(f: int, src: np.ndarray, dst: np.ndarray, const):
-    """Factor ``f`` of table 4.1 for lane-major flat colours (4k,): scalar or (4k,) array."""
+    """Factor ``f`` of table 4.1 for lane-major flat colours (4k,): scalar, (4k,) array or
+    ``_LaneAlpha``."""
     if f == gl.ZERO:
         return 0.0
     if f == gl.ONE:
@@ -314,13 +322,13 @@ def _lane_factor(f: int, src: np.ndarray, dst: np.ndarray, const):
     if f == gl.ONE_MINUS_DST_COLOR:
         return 1.0 - dst
     if f == gl.SRC_ALPHA:
-        return _spread(src[3::4])
+        return _LaneAlpha(src[3::4])
     if f == gl.ONE_MINUS_SRC_ALPHA:
-        return _spread(1.0 - src[3::4])
+        return _LaneAlpha(1.0 - src[3::4])
     if f == gl.DST_ALPHA:
-        return _spread(dst[3::4])
+        return _LaneAlpha(dst[3::4])
     if f == gl.ONE_MINUS_DST_ALPHA:
-        return _spread(1.0 - dst[3::4])
+        return _LaneAlpha(1.0 - dst[3::4])
     k = src.shape[0] // 4
     if f == gl.CONSTANT_COLOR:
         return np.tile(const, k)
@@ -343,10 +351,11 @@ def blend_lanes(state: FixedFunctionState, src: np.ndarray, dst: np.ndarray) -> 
         const = np.clip(np.asarray(state.blend_color, src.dtype), 0.0, 1.0)
     s, d = src.reshape(-1), dst.reshape(-1)
     out = np.empty_like(s)
+    fs, fd = _lane_factor(f_s, s, d, const), _lane_factor(f_d, s, d, const)
     _equation(
         state.blend_equation[0],
-        _term(s, _lane_factor(f_s, s, d, const)),
-        _term(d, _lane_factor(f_d, s, d, const)),
+        _lane_term(s, fs) if type(fs) is _LaneAlpha else _term(s, fs),
+        _lane_term(d, fd) if type(fd) is _LaneAlpha else _term(d, fd),
         out,
     )
     return out.reshape(src.shape)

@@ -303,6 +303,10 @@ class TextureSampler:
             if not minify.any():
                 return self._filter(0, self.mag_linear, s, t, face)
             lam = _swiftshader_lambda(r4)
+            if quad and (self.min_linear == self.mag_linear or minify.all()):
+                # one filter for all lanes: the level is selected per quad, and spread to
+                # the lanes only where it varies (the same element-wise operations)
+                return self._minify(lam, minify, s, t, face, self.min_linear, quads=True)
             if quad:
                 lam, minify = _spread_quads(lam), _spread_quads(minify)
         elif quad:  # lambda per quad, then per lane: the bias is the lane's own
@@ -333,13 +337,16 @@ class TextureSampler:
         t: np.ndarray,
         face: np.ndarray | None,
         linear: bool,
+        quads: bool = False,
     ) -> np.ndarray:
         """Lanes that all use one filter; ``minify`` None means every lane minifies, else
-        magnified lanes (False) read level 0 (3.7.8 level selection for the others)."""
+        magnified lanes (False) read level 0 (3.7.8 level selection for the others).
+        ``quads``: ``lam`` and ``minify`` hold one value per 2x2 quad (lanes 4q..4q+3)."""
         if minify is not None and not minify.any():
             return self._filter(0, self.mag_linear, s, t, face)
         if not self.mipmapped:
             return self._filter(0, linear, s, t, face)
+        lanes = _spread_quads if quads else _same
         q = self.num_levels - 1
         if self.min_filter in (NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST):
             d = np.ceil(lam + F32(0.5))
@@ -349,7 +356,7 @@ class TextureSampler:
             level = d.astype(np.int32)
             if minify is not None:
                 level[~minify] = 0
-            return self._filter(_uniform_level(level), linear, s, t, face)
+            return self._filter(_uniform_level(level, lanes), linear, s, t, face)
         lc = np.fmax(lam, F32(0.0))
         np.fmin(lc, F32(q), out=lc)
         d1 = np.floor(lc)
@@ -359,20 +366,20 @@ class TextureSampler:
             level_a[~minify] = 0
             frac[~minify] = 0
         level_b = np.minimum(level_a + 1, q)
-        out = self._filter(_uniform_level(level_a), linear, s, t, face)
+        out = self._filter(_uniform_level(level_a, lanes), linear, s, t, face)
         blend = frac > 0
         if not blend.any():
             return out
         if blend.all():
-            other = self._filter(_uniform_level(level_b), linear, s, t, face)
+            other = self._filter(_uniform_level(level_b, lanes), linear, s, t, face)
         else:
-            idx = np.flatnonzero(blend)
+            idx = np.flatnonzero(lanes(blend))
             other = np.zeros_like(out)
-            other[idx] = self._filter(level_b[idx], linear, s[idx], t[idx], _sub(face, idx))
+            other[idx] = self._filter(lanes(level_b)[idx], linear, s[idx], t[idx], _sub(face, idx))
         # out = out * (1 - frac) + other * frac, as out + (other - out) * frac
         other -= out
         flat = other.reshape(-1)
-        flat *= _per_channel(frac)  # flat 1-D (see _filter)
+        flat *= _per_channel(lanes(frac))  # flat 1-D (see _filter)
         out += other
         return out
 
@@ -659,10 +666,17 @@ def _sub_n(n: int | np.ndarray, idx: np.ndarray) -> int | np.ndarray:
     return n[idx] if isinstance(n, np.ndarray) else n
 
 
-def _uniform_level(level: np.ndarray) -> int | np.ndarray:
-    """An int when every lane uses the same level (the cheaper scalar path)."""
+def _uniform_level(level: np.ndarray, lanes=None) -> int | np.ndarray:
+    """An int when every lane uses the same level (the cheaper scalar path); else the
+    levels, through ``lanes`` (per-quad values -> per lane) when given."""
     lo = int(level.min())
-    return lo if lo == int(level.max()) else level
+    if lo == int(level.max()):
+        return lo
+    return level if lanes is None else lanes(level)
+
+
+def _same(a: np.ndarray) -> np.ndarray:
+    return a
 
 
 def _fetch(tex: np.ndarray, idx: np.ndarray) -> np.ndarray:
