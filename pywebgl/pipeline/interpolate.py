@@ -12,10 +12,12 @@ what derivatives need.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from pywebgl.pipeline.batches import KIND_POINT, FragmentBatch, PrimitiveSetup, WindowVertices
-from pywebgl.pipeline.framebuffer import quantize_depth
+from pywebgl.pipeline.framebuffer import depth_is_float, quantize_depth
 
 _QUAD_DX = np.array([0, 1, 0, 1], dtype=np.int64)
 _QUAD_DY = np.array([0, 0, 1, 1], dtype=np.int64)
@@ -60,10 +62,14 @@ def _runs(tri: np.ndarray) -> list[tuple[int, int, int]] | None:
     m = tri.shape[0]
     if m == 0:
         return None
-    t0 = tri[0]
-    if t0 == tri[-1] and tri.min() == tri.max():  # one primitive (most chunks)
-        return [(int(t0), 0, m)]
+    t0, t1 = int(tri[0]), int(tri[-1])
+    if t0 == t1 and tri.min() == tri.max():  # one primitive (most chunks)
+        return [(t0, 0, m)]
     limit = max(_MAX_RUNS, m >> 11)  # a run costs a few ufunc calls
+    if t0 < t1 <= t0 + 4 * limit:
+        got = _sorted_runs(tri, t0, t1, limit)
+        if got is not None:
+            return got
     if m > 4096:  # the changes within a sample of lanes are at most those of all lanes
         smp = tri[:: m >> 8]
         if np.count_nonzero(smp[1:] != smp[:-1]) >= limit:
@@ -75,6 +81,30 @@ def _runs(tri: np.ndarray) -> list[tuple[int, int, int]] | None:
     starts = [0, *(cut + 1).tolist()]
     ends = [*starts[1:], m]
     return [(int(tri[a]), a, b) for a, b in zip(starts, ends, strict=True)]
+
+
+def _sorted_runs(tri, t0: int, t1: int, limit: int) -> list[tuple[int, int, int]] | None:
+    """``_runs`` of lanes in primitive order (as the rasterizer and the resolve emit them),
+    without a per-lane comparison pass: each value's first lane by binary search, then every
+    candidate run verified (its minimum and maximum are its value), so the answer is exact
+    for any input; None when the candidates fail (unsorted lanes) or are too many."""
+    cand = np.searchsorted(tri, np.arange(t0 + 1, t1 + 1)).tolist()
+    starts, vals = [0], [t0]
+    for v, c in enumerate(cand, t0 + 1):
+        if c < starts[-1]:
+            return None
+        if c > starts[-1]:
+            starts.append(c)
+            vals.append(v)
+        else:
+            vals[-1] = v  # the previous value has no lanes
+    if starts[-1] >= tri.shape[0] or len(starts) > limit:
+        return None
+    if (np.minimum.reduceat(tri, starts).tolist() != vals
+            or np.maximum.reduceat(tri, starts).tolist() != vals):  # fmt: skip
+        return None
+    ends = [*starts[1:], tri.shape[0]]
+    return list(zip(vals, starts, ends, strict=True))
 
 
 def _plane_into(out, tmp, p, row, tri, pxf, pyf, runs) -> np.ndarray:
@@ -189,8 +219,12 @@ def plane_z_keys(
     setup: PrimitiveSetup, tri: np.ndarray, px: np.ndarray, py: np.ndarray, depth_bits: int
 ) -> np.ndarray:
     """``quantize_depth(plane_z(setup, tri, px, py), depth_bits)``, with the one z of each
-    screen-parallel primitive (``_flat_z``) quantised once instead of per lane."""
-    runs = _runs(tri)
+    screen-parallel primitive (``_flat_z``) quantised once instead of per lane.  A new
+    array (callers may write into it)."""
+    return _plane_z_keys(setup, tri, px, py, depth_bits, _runs(tri))
+
+
+def _plane_z_keys(setup, tri, px, py, depth_bits: int, runs) -> np.ndarray:
     if px.dtype.kind in "iu" and py.dtype.kind in "iu" and setup.planes.shape[1]:
         zc, ok, every = _flat_z(setup)
         if runs is not None and (every or all(ok[t] for t, _, _ in runs)):
@@ -201,7 +235,92 @@ def plane_z_keys(
             return out
         if runs is None and every:
             return quantize_depth(zc, depth_bits).take(tri)
+        if runs is not None and depth_bits and px.dtype.kind == "i" and py.dtype.kind == "i":
+            return _run_keys(setup, px, py, runs, depth_bits)
     return quantize_depth(_plane_z(setup, tri, px, py, runs), depth_bits)
+
+
+def plane_z_sort_keys(
+    setup: PrimitiveSetup,
+    tri: np.ndarray,
+    px: np.ndarray,
+    py: np.ndarray,
+    depth_bits: int,
+    prim_bits: int,
+    flip: int | None = None,
+    top: int | None = None,
+) -> np.ndarray:
+    """Depth-resolve sort keys ``(zk << prim_bits) | order`` (a new int64 array) with
+    ``zk = plane_z_keys(...)``, or ``flip - zk`` when ``flip`` is given, and ``order`` =
+    ``tri``, or ``top - tri`` when ``top`` is given.  Runs of screen-parallel primitives
+    are filled with their one key (one pass instead of three), other runs take their
+    order as a scalar."""
+    runs = _runs(tri)
+    if runs is not None and px.dtype.kind in "iu" and py.dtype.kind in "iu":
+        if setup.planes.shape[1]:
+            zc, ok, every = _flat_z(setup)
+            if every or all(ok[t] for t, _, _ in runs):
+                zks = quantize_depth(zc[[t for t, _, _ in runs]], depth_bits).tolist()
+                out = np.empty(tri.shape[0], np.int64)
+                for (t, a, b), zk in zip(runs, zks, strict=True):
+                    zk = zk if flip is None else flip - zk
+                    out[a:b] = (zk << prim_bits) | (t if top is None else top - t)
+                return out
+    key = _plane_z_keys(setup, tri, px, py, depth_bits, runs)
+    if flip is not None:
+        np.subtract(flip, key, out=key)
+    np.left_shift(key, prim_bits, out=key)
+    if runs is None:
+        key |= tri if top is None else top - tri
+    else:  # the order of a run is one number
+        for t, a, b in runs:
+            key[a:b] |= t if top is None else top - t
+    return key
+
+
+def _run_keys(setup, px, py, runs, depth_bits: int) -> np.ndarray:
+    """``plane_z_keys`` of runs (integer coordinates, a depth buffer): per run z from
+    column/row tables (long runs, as ``_planes_by_tables``, the clamp skipped when provably
+    a no-op) or arithmetic (as ``_plane_into``), then ``quantize_depth``'s float32 steps.
+    z in (0, 1] passes fmax(., 0) / fmin(., 1) unchanged, so those only follow a clamp."""
+    m = px.shape[0]
+    z = np.empty(m, np.float64)
+    pt = _plane_table(setup)
+    clamped = []
+    if max(b - a for _, a, b in runs) >= _TABLE_RUN:  # bounds of every run at once
+        starts = [a for _, a, _ in runs]
+        xl, xh = np.minimum.reduceat(px, starts).tolist(), np.maximum.reduceat(px, starts).tolist()
+        yl, yh = np.minimum.reduceat(py, starts).tolist(), np.maximum.reduceat(py, starts).tolist()
+    for i, (t, a, b) in enumerate(runs):
+        x, y, o = px[a:b], py[a:b], z[a:b]
+        c0, cx, cy = pt[t, 2].tolist()
+        # tables of x1 + y1 + 2 entries: for runs of many lanes near the origin
+        if b - a >= _TABLE_RUN and xl[i] >= 0 and yl[i] >= 0 and xh[i] + yh[i] < 4 * (b - a):
+            x0, x1, y0, y1 = xl[i], xh[i], yl[i], yh[i]
+            ta = _coords(x1 + 1) * cx
+            ta += c0
+            tb = _coords(y1 + 1) * cy
+            ta.take(x, out=o, mode="clip")  # indices validated above
+            o += tb.take(y, mode="clip")
+            # the tables' extremes, the same IEEE operations in Python floats
+            ea, eb = (x0 * cx + c0, x1 * cx + c0), (y0 * cy, y1 * cy)
+            if min(ea) + min(eb) > 0.0 and max(ea) + max(eb) <= 1.0:  # also NaN
+                continue
+        else:
+            np.multiply(x, cx, out=o)  # int64 lanes convert exactly
+            o += c0
+            o += np.multiply(y, cy)
+        np.maximum(o, 0.0, out=o)  # -0.0 -> +0.0 (maximum returns its second operand on ties)
+        np.minimum(o, 1.0, out=o)
+        clamped.append((a, b))
+    f = z.astype(np.float32)
+    if depth_is_float(depth_bits):
+        for a, b in clamped:  # only NaN changes here (into 0)
+            np.fmax(f[a:b], np.float32(0.0), out=f[a:b])
+            np.fmin(f[a:b], np.float32(1.0), out=f[a:b])
+        return f.view(np.int32).astype(np.int64)
+    f *= np.float32((1 << depth_bits) - 1)
+    return np.rint(f, out=f).astype(np.int64)
 
 
 def _plane_z(setup, tri, px, py, runs) -> np.ndarray:
@@ -255,9 +374,12 @@ def make_quads(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Group covered pixels into 2x2 quads per primitive; returns lanes and their coverage.
 
-    Quads come out sorted by (primitive, quad row, quad column).  Input from the rasterizer
-    is already nearly in that order, so the stable sort is close to linear.
+    Quads come out sorted by (primitive, quad row, quad column).  Rasterizer chunks take
+    ``_grid_quads``; other input a stable sort (close to linear on nearly sorted lanes).
     """
+    got = _grid_quads(tri, px, py)
+    if got is not None:
+        return got
     qx = px >> 1
     qy = py >> 1
     qw = int(qx.max()) + 2 if qx.size else 1
@@ -282,11 +404,88 @@ def make_quads(
     rest = uniq - qtri * (qh * qw)
     qyy = rest // qw
     qxx = rest - qyy * qw
-    # 1-D operations only (a (nq, 1) + (4,) broadcast runs an inner loop of length 4)
-    tri4 = qtri.repeat(4)
-    px4 = np.repeat(qxx * 2, 4) + np.tile(_QUAD_DX, nq)
-    py4 = np.repeat(qyy * 2, 4) + np.tile(_QUAD_DY, nq)
+    return _quad_lanes(qtri, qyy, qxx, covered)
+
+
+def _quad_lanes(qtri, qyy, qxx, covered):
+    """The four lanes of each quad (1-D operations only: a (nq, 1) + (4,) broadcast runs
+    an inner loop of length 4); ``qtri`` an int when all quads have that primitive."""
+    nq = qxx.shape[0]
+    tri4 = np.full(4 * nq, qtri, np.int64) if isinstance(qtri, int) else qtri.repeat(4)
+    px4 = np.repeat(qxx * 2, 4)
+    px4 += _const("dx4", nq, (4,), np.int64, _QUAD_DX).reshape(-1)
+    py4 = np.repeat(qyy * 2, 4)
+    py4 += _const("dy4", nq, (4,), np.int64, _QUAD_DY).reshape(-1)
     return tri4, px4, py4, covered
+
+
+_GRID_LIMIT = 8  # the quad grids may hold up to this many pixels per lane
+
+
+def _grid_quads(tri, px, py):
+    """``make_quads`` without a sort, for lanes in runs of increasing primitive (rasterizer
+    chunks): each run's lanes are marked in a pixel grid over its rectangle, the grid's
+    row pairs regrouped as one uint32 per quad (its 2x2 coverage bytes in lane order), and
+    the occupied quads listed in (primitive, quad row, quad column) order - the same quads,
+    order and coverage.  None when the grids would be large."""
+    m = tri.shape[0]
+    if m == 0 or not (tri.dtype == px.dtype == py.dtype == np.int64):
+        return None
+    runs = _runs(tri)
+    if runs is None or any(r[0] >= s[0] for r, s in zip(runs, runs[1:], strict=False)):
+        return None
+    starts = [a for _, a, _ in runs]
+    xl, xh = np.minimum.reduceat(px, starts).tolist(), np.maximum.reduceat(px, starts).tolist()
+    yl, yh = np.minimum.reduceat(py, starts).tolist(), np.maximum.reduceat(py, starts).tolist()
+    if min(xl) < 0 or min(yl) < 0:
+        return None
+    geo, off = [], 0  # per run: first cell, quad origin, grid size
+    for i in range(len(runs)):
+        qx0, qy0 = xl[i] >> 1, yl[i] >> 1
+        qw, qh = (xh[i] >> 1) - qx0 + 1, (yh[i] >> 1) - qy0 + 1
+        geo.append((off, qx0, qy0, qw, qh))
+        off += qw * qh
+    if off * 4 > _GRID_LIMIT * m + 4096:
+        return None
+    # pixel (x, y) of a run: byte 4*off + 2*qw*(y - 2*qy0) + x - 2*qx0 of the grids
+    idx = np.empty(m, np.int64)
+    for (_, a, b), (o, qx0, qy0, qw, _) in zip(runs, geo, strict=True):
+        i = idx[a:b]
+        np.multiply(py[a:b], 2 * qw, out=i)
+        i += px[a:b]
+        i += 4 * o - 4 * qw * qy0 - 2 * qx0
+    grid = np.zeros(off * 4, bool)
+    grid[idx] = True
+    occ = np.empty(off, np.uint32)  # bytes (dx, dy) = (0,0) (1,0) (0,1) (1,1): lane order
+    o16 = occ.view(np.uint16)
+    g16 = grid.view(np.uint16)
+    for o, _, _, qw, qh in geo:
+        src = g16[2 * o : 2 * (o + qw * qh)].reshape(qh, 2, qw)
+        dst = o16[2 * o : 2 * (o + qw * qh)].reshape(qh, qw, 2)
+        dst[:, :, 0] = src[:, 0]
+        dst[:, :, 1] = src[:, 1]
+    uniq = np.flatnonzero(occ)
+    covered = occ.take(uniq).view(bool)
+    if len(runs) == 1:
+        _, qx0, qy0, qw, _ = geo[0]
+        qyy = uniq // qw
+        qxx = uniq - qyy * qw
+        qyy += qy0
+        qxx += qx0
+        return _quad_lanes(runs[0][0], qyy, qxx, covered)
+    cut = np.searchsorted(uniq, [g[0] for g in geo[1:]]).tolist()
+    qtri = np.empty(uniq.shape[0], np.int64)
+    qyy = np.empty_like(qtri)
+    qxx = np.empty_like(qtri)
+    for (t, _, _), (o, qx0, qy0, qw, _), a, b in zip(runs, geo, [0, *cut], [*cut, uniq.shape[0]],
+                                                    strict=True):  # fmt: skip
+        qtri[a:b] = t
+        u = uniq[a:b] - o
+        np.floor_divide(u, qw, out=qyy[a:b])
+        np.subtract(u, qyy[a:b] * qw, out=qxx[a:b])
+        qyy[a:b] += qy0
+        qxx[a:b] += qx0
+    return _quad_lanes(qtri, qyy, qxx, covered)
 
 
 def _uniform_front(setup: PrimitiveSetup) -> bool | None:
@@ -452,6 +651,29 @@ def build_fragments(
     )
 
 
+_FLAT_LANES = 8192  # smaller calls do not repay finding the flat components
+
+
+def _flat_components(setup: PrimitiveSetup, v0: np.ndarray, d: np.ndarray, t: int):
+    """Primitive ``t``'s varying components that it does not vary (v1 - v0 = v2 - v0 = 0,
+    so v0 is finite) and that are not -0.0, as (flat indices, their values, the other
+    indices, their v0 and d columns); None when it has none (cached per setup).  With finite
+    l1, l2 the products l_k * 0 are signed zeros, and v0 + (+-0) + (+-0) = v0 exactly for
+    v0 != 0 and for v0 = +0.0 (+0 + -0 = +0); a -0.0 could turn into +0.0."""
+    rows = setup.__dict__.setdefault("_flat_comp", {})
+    got = rows.get(t)
+    if got is None:
+        (e1, e2), w = d[t].tolist(), v0[t].tolist()
+        ks = range(len(w))
+        flat = [k for k in ks if e1[k] == 0.0 and e2[k] == 0.0 and math.copysign(1.0, w[k]) > 0]
+        got = False
+        if flat:
+            other = [k for k in ks if k not in flat]
+            got = (flat, [w[k] for k in flat], other, v0[t, other], d[t][:, other])
+        rows[t] = got
+    return got or None
+
+
 def _varyings(setup, tables, tri, lam, runs) -> np.ndarray:
     """v = v0 + l1 (v1 - v0) + l2 (v2 - v0) in float32, as (m, V); ``lam`` is (l1, l2)."""
     iw, v0, d = tables
@@ -462,14 +684,25 @@ def _varyings(setup, tables, tri, lam, runs) -> np.ndarray:
         vt = np.empty((nv, m), np.float32)
         s = np.empty((nv, m), np.float32)
         vary = np.empty((m, nv), np.float32)
+        finite = None if nv > 1 and m >= _FLAT_LANES else False
         for t, a, b in runs:
-            o, sk = vt[:, a:b], s[:, a:b]
-            e = d[t]
+            e, w0, ks = d[t], v0[t], range(nv)
+            fc = _flat_components(setup, v0, d, t) if finite is not False else None
+            if fc is not None:
+                if finite is None:  # the sum is not finite when a lane is not (or overflows)
+                    finite = bool(np.isfinite(lam.sum()))
+                if finite:
+                    flat, vals, ks, w0, e = fc
+                    for k, v in zip(flat, vals, strict=True):
+                        vary[a:b, k] = v
+                    if not ks:
+                        continue
+            o, sk = vt[: len(ks), a:b], s[: len(ks), a:b]
             np.multiply(l1[a:b], e[0][:, None], out=o)
-            o += v0[t][:, None]
+            o += w0[:, None]
             np.multiply(l2[a:b], e[1][:, None], out=sk)
-            for k in range(nv):  # the last sum goes to the columns (beats a transpose)
-                np.add(o[k], sk[k], out=vary[a:b, k])
+            for j, k in enumerate(ks):  # the last sum goes to the columns (beats a transpose)
+                np.add(o[j], sk[j], out=vary[a:b, k])
         return vary
     _, d1, d2 = _gather_tables(setup, tables)
     # whole rows gathered per lane (one row gather beats V column gathers; the (m, V) *

@@ -71,6 +71,7 @@ from pywebgl.pipeline.interpolate import (
     build_fragments,
     make_quads,
     plane_z_keys,
+    plane_z_sort_keys,
     quantize_depth,
     single_primitive,
 )
@@ -506,11 +507,11 @@ class SoftwareRenderer:
                     pix, tri = pix[ok], tri[ok]
                 key = top - tri
             else:
-                key = plane_z_keys(setup, tri, cov.px, cov.py, bits)  # a new array: reused
-                if mode in ("greater", "gequal"):
-                    np.subtract(zmax, key, out=key)
-                np.left_shift(key, _PRIM_BITS, out=key)
-                key |= tri if mode in ("less", "greater") else top - tri
+                key = plane_z_sort_keys(
+                    setup, tri, cov.px, cov.py, bits, _PRIM_BITS,
+                    zmax if mode in ("greater", "gequal") else None,
+                    None if mode in ("less", "greater") else top,
+                )  # fmt: skip
             if pix.shape[0] == 0:
                 continue
             if ctx.disjoint:  # no pixel is covered twice: the key is the winner
