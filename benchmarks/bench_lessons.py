@@ -40,7 +40,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import numpy as np
+# One core, like the Mesa drivers it is compared with (llvmpipe runs with LP_NUM_THREADS=0):
+# NumPy's BLAS would otherwise spread the large matrix products of some vertex shaders
+# (lesson 16's laptop) over every core.  Must be set before NumPy loads its BLAS.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import numpy as np  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
