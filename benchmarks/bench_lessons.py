@@ -382,7 +382,8 @@ def _row(text: str) -> None:
 
 def print_report(args: argparse.Namespace, ours: list[SceneResult],
                  mesa: list[dict[str, Any]]) -> None:  # fmt: skip
-    print(f"pywebgl lesson benchmark: {W}x{H}, median of {args.frames} frames after "
+    rounds = f" x {args.rounds} rounds (pooled)" if args.rounds > 1 else ""
+    print(f"pywebgl lesson benchmark: {W}x{H}, median of {args.frames} frames{rounds} after "
           f"{args.warmup} warm-up, each frame = one animation frame + full readPixels")  # fmt: skip
     print(f"assets: {args.assets or 'built-in (generated)'}")
     print(machine_line())
@@ -445,6 +446,9 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--frames", type=int, default=20, help="timed frames per scene (default 20)")
     ap.add_argument("--warmup", type=int, default=3, help="untimed frames first (default 3)")
+    ap.add_argument("--rounds", type=int, default=1, metavar="R",
+                    help="repeat the whole comparison R times, pooling the frame times "
+                    "(steadier figures on a shared machine; default 1)")  # fmt: skip
     ap.add_argument("--scenes", nargs="+", type=check_scene_name, default=DEFAULT_SCENES,
                     metavar="NAME", help="lessonNN (1-16) and/or layers, or all (the 16 "
                     "lessons and layers); default: " + " ".join(DEFAULT_SCENES))  # fmt: skip
@@ -461,8 +465,8 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if "all" in args.scenes:
         args.scenes = list(dict.fromkeys(ALL_SCENES + [n for n in args.scenes if n != "all"]))
-    if args.frames < 1 or args.warmup < 1:
-        ap.error("--frames and --warmup must be at least 1")
+    if args.frames < 1 or args.warmup < 1 or args.rounds < 1:
+        ap.error("--frames, --warmup and --rounds must be at least 1")
     if args.assets and not Path(args.assets).is_dir():
         ap.error(f"--assets {args.assets}: not a directory")
     if args.worker:
@@ -470,14 +474,48 @@ def main(argv: list[str] | None = None) -> int:
     args.mesa_skip_reason = "--no-mesa given" if args.no_mesa else mesa_available()
     print(f"pywebgl: {len(args.scenes)} scenes x {args.warmup}+{args.frames} frames",
           file=sys.stderr)  # fmt: skip
-    ours = run_pywebgl(args)
-    mesa = []
-    if not args.mesa_skip_reason:
-        for driver in args.drivers:
-            print(f"Mesa {driver} (subprocess)", file=sys.stderr)
-            mesa.append(run_mesa(driver, args))
+    ours: list[SceneResult] = []
+    mesa: list[dict[str, Any]] = []
+    for rnd in range(args.rounds):
+        if args.rounds > 1:
+            print(f"round {rnd + 1} of {args.rounds}", file=sys.stderr)
+        ours = merge_rounds(ours, run_pywebgl(args))
+        if not args.mesa_skip_reason:
+            docs = []
+            for driver in args.drivers:
+                print(f"Mesa {driver} (subprocess)", file=sys.stderr)
+                docs.append(run_mesa(driver, args))
+            if mesa:
+                docs = [merge_mesa_rounds(a, b) for a, b in zip(mesa, docs, strict=True)]
+            mesa = docs
     print_report(args, ours, mesa)
     return 0
+
+
+def merge_rounds(before: list[SceneResult], new: list[SceneResult]) -> list[SceneResult]:
+    """Pool the frame times of another round into each scene's result (``--rounds``): the
+    medians are then over every frame of every round, so one round disturbed by other load on
+    the machine moves them little.  The other fields come from the latest round."""
+    if not before:
+        return new
+    for old, res in zip(before, new, strict=True):
+        if not (old.error or res.error):
+            res.wall_ms = old.wall_ms + res.wall_ms
+            res.cpu_ms = old.cpu_ms + res.cpu_ms
+    return new
+
+
+def merge_mesa_rounds(before: dict[str, Any], new: dict[str, Any]) -> dict[str, Any]:
+    """``merge_rounds`` for one Mesa driver's JSON document."""
+    if before.get("skipped") or new.get("skipped"):
+        return new
+    old = {r["scene"]: r for r in before["results"]}
+    for r in new["results"]:
+        o = old.get(r["scene"])
+        if o and not (o.get("error") or r.get("error")):
+            r["wall_ms"] = o["wall_ms"] + r["wall_ms"]
+            r["cpu_ms"] = o["cpu_ms"] + r["cpu_ms"]
+    return new
 
 
 if __name__ == "__main__":

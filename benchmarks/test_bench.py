@@ -101,3 +101,17 @@ def test_every_lesson_runs_on_llvmpipe(tmp_path: Path) -> None:
     for r in doc["results"]:
         assert r["error"] == "" and r["gl_error"] == 0, r
         assert (tmp_path / f"{r['scene']}-llvmpipe.png").is_file()
+
+
+def test_rounds_pool_frame_times():
+    a = [bench_lessons.SceneResult("lesson01", "pywebgl", wall_ms=[1.0, 2.0], cpu_ms=[1.0, 2.0])]
+    b = [bench_lessons.SceneResult("lesson01", "pywebgl", wall_ms=[9.0], cpu_ms=[9.0])]
+    merged = bench_lessons.merge_rounds(a, b)
+    assert merged[0].wall_ms == [1.0, 2.0, 9.0] and merged[0].ms == 2.0
+    def doc(wall: float, cpu: float) -> dict:
+        return {"driver": "softpipe", "results": [{"scene": "lesson01", "wall_ms": [wall],
+                                                    "cpu_ms": [cpu]}]}  # fmt: skip
+
+    doc_a, doc_b = doc(3.0, 3.0), doc(5.0, 4.0)
+    out = bench_lessons.merge_mesa_rounds(doc_a, doc_b)
+    assert out["results"][0]["wall_ms"] == [3.0, 5.0] and out["results"][0]["cpu_ms"] == [3.0, 4.0]
