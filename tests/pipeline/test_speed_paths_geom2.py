@@ -7,6 +7,7 @@ import dataclasses
 
 import numpy as np
 import pytest
+from test_speed_paths_geom import _reference_fragments
 
 from pywebgl.pipeline import interpolate, rasterize, setup
 from pywebgl.pipeline.batches import KIND_TRIANGLE, PrimitiveBatch, WindowVertices
@@ -192,21 +193,8 @@ def _random_tris(rng, t: int):
 
 
 def _plain_varyings(s, win, varyings, tri, px, py):
-    p = s.planes
-    pxf, pyf = px.astype(np.float64), py.astype(np.float64)
-    b1 = p[0].take(tri) + p[1].take(tri) * pxf + p[2].take(tri) * pyf
-    b2 = p[3].take(tri) + p[4].take(tri) * pxf + p[5].take(tri) * pyf
-    iws = [win.inv_w[s.verts[:, k]].take(tri) for k in range(3)]
-    q1, q2 = b1 * iws[1], b2 * iws[2]
-    inv_w = (1.0 - b1 - b2) * iws[0]
-    inv_w += q1
-    inv_w += q2
-    l1 = (q1 / inv_w).astype(np.float32)
-    l2 = (q2 / inv_w).astype(np.float32)
-    v = [varyings[s.verts[:, k]].take(tri, axis=0) for k in range(3)]
-    vary = v[0] + (v[1] - v[0]) * l1[:, None]
-    vary += (v[2] - v[0]) * l2[:, None]
-    return vary
+    """The general per-lane formula (shared with test_speed_paths_geom)."""
+    return _reference_fragments(s, win, varyings, tri, px, py, False, False)[2]
 
 
 @pytest.mark.parametrize("quads", [False, True])
