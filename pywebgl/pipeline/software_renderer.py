@@ -98,7 +98,7 @@ _QUAD_DX = np.array([0, 1, 0, 1], dtype=np.int64)
 _QUAD_DY = np.array([0, 0, 1, 1], dtype=np.int64)
 
 _MAX_PENDING_DRAWS = 1024  # deferred draws held before a forced flush (and their arrays)
-_MAX_PENDING_BYTES = 1 << 28  # ... and the bytes of their varyings
+_MAX_PENDING_BYTES = 1 << 28  # ... and the bytes of their varyings and claimed winners
 
 _PRIM_BITS = 33  # low key bits: index into the draw's set-up primitives (30 bits of z above:
 # float32 depth keys of [0, 1] are < 2**30, framebuffer.quantize_depth)
@@ -174,7 +174,7 @@ class SoftwareRenderer:
         self.early_depth = early_depth
         self.defer = defer
         self._pending: _Deferred | None = None
-        self._owner: np.ndarray | None = None  # flat int64 owner image of deferred colour
+        self._owner: np.ndarray | None = None  # int16 per pixel: claiming draw, -1 none
         # Optional tracer (insight tools): called as tracer(stage, draw_id, batch) with the
         # stage's output batch: "vertices", "primitives", "clipped", "setup", "fragments"
         # (FragmentBatch), "shaded" (FragmentOutput).  None costs nothing.
@@ -528,7 +528,7 @@ class SoftwareRenderer:
         if total == 0:
             return
         if direct:
-            self._resolved_direct(ctx, mode, parts)
+            self._resolved_direct(ctx, parts)
             return
         if not track:  # the union of the (clipped) bounding boxes holds every fragment
             live = (bbox[:, 2] >= bbox[:, 0]) & (bbox[:, 3] >= bbox[:, 1])
@@ -586,7 +586,7 @@ class SoftwareRenderer:
                 touched[s:e],
             )
 
-    def _resolved_direct(self, ctx: _DrawContext, mode: str, parts: list[tuple]) -> None:
+    def _resolved_direct(self, ctx: _DrawContext, parts: list[tuple]) -> None:
         """``_draw_resolved`` without the scratch image: every fragment is its pixel's winner.
         ``parts``: per rasterizer chunk (pix, tri, px, py, zq or None)."""
         if len(parts) == 1:
