@@ -99,8 +99,12 @@ def test_fake_lesson_in_all_modes_input_and_errors(env):
         page.mouse.down()
         page.mouse.move(left + 30, top + 25)
         page.mouse.up()
-        page.wait_for_timeout(300)
-        host = FakeHost.instances[-1]
+        # the events travel page -> websocket -> session -> lesson: poll, do not guess a delay
+        for _ in range(100):
+            host = FakeHost.instances[-1]
+            if any(e[0] == "mouseup" for e in host.events):
+                break
+            page.wait_for_timeout(100)
         downs = [e for e in host.events if e[0] == "mousedown"]
         # (the browser reports whole-pixel clientX/Y, the canvas may sit at a fractional offset)
         assert downs and abs(downs[-1][1] - 10) <= 1 and abs(downs[-1][2] - 20) <= 1, downs
@@ -169,9 +173,13 @@ def test_page_reconnects_and_restores_its_controls(env):
         page.wait_for_function(
             f"pv.state.hello.session !== {first} && pv.state.connected", timeout=15000
         )
-        page.wait_for_timeout(500)
-        host = FakeHost.instances[-1]
-        # the new session got the page's current field values, not the defaults
+        # the new session got the page's current field values, not the defaults (poll: the
+        # values travel over the new connection)
+        for _ in range(100):
+            host = FakeHost.instances[-1]
+            if host.values.get("alpha") == "0.125" and host.values.get("lighting") is False:
+                break
+            page.wait_for_timeout(100)
         assert host.values["alpha"] == "0.125" and host.values["lighting"] is False
         assert page.input_value("#alpha") == "0.125"
     finally:
