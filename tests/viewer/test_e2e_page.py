@@ -169,6 +169,7 @@ def test_page_reconnects_and_restores_its_controls(env):
         page.uncheck("#lighting")
         page.wait_for_timeout(300)
         first = page.evaluate("pv.state.hello.session")
+        hosts_before = len(FakeHost.instances)
         page.evaluate("pv.ws.close()")  # the connection drops (server restart, network ...)
         page.wait_for_function(
             f"pv.state.hello.session !== {first} && pv.state.connected", timeout=15000
@@ -177,9 +178,10 @@ def test_page_reconnects_and_restores_its_controls(env):
         # values travel over the new connection)
         for _ in range(100):
             host = FakeHost.instances[-1]
-            if host.values.get("alpha") == "0.125" and host.values.get("lighting") is False:
+            if len(FakeHost.instances) > hosts_before and host.values.get("lighting") is False:
                 break
             page.wait_for_timeout(100)
+        assert len(FakeHost.instances) > hosts_before  # a new session, with a new lesson host
         assert host.values["alpha"] == "0.125" and host.values["lighting"] is False
         assert page.input_value("#alpha") == "0.125"
     finally:
