@@ -18,7 +18,6 @@ from pywebgl.renderer import (
     AttributeSource,
     ClearRequest,
     DrawCall,
-    RenderTarget,
     TextureSnapshot,
 )
 from pywebgl.webgl import enums as E
@@ -301,20 +300,12 @@ class DrawAPI:
         if pixels_arr is not None and pixels_arr.nbytes < F.required_bytes(w, h, 4, align):
             self._error(E.INVALID_OPERATION, "readPixels: pixels too small")
             return None
-        if pixels_arr is not None and w and h and pixels_arr.flags.c_contiguous:
-            into = getattr(self.renderer, "read_pixels_into", None)
-            x0, y0 = max(xi, 0), max(yi, 0)
-            x1, y1 = min(xi + w, target.width), min(yi + h, target.height)
-            if into is not None and x1 > x0 and y1 > y0:  # straight into the caller's rows
-                stride = F.row_stride(w, 4, align)
-                view = np.lib.stride_tricks.as_strided(
-                    pixels_arr.reshape(-1), shape=(h, w, 4), strides=(stride, 4, 1),
-                    writeable=True,
-                )  # fmt: skip
-                into(target, x0, y0, x1 - x0, y1 - y0, view[y0 - yi : y1 - yi, x0 - xi : x1 - xi])
-                return pixels
-        block, (x0, y0, x1, y1) = self._read_block(target, xi, yi, w, h)
+        # the part of the rectangle inside the framebuffer; pixels outside stay untouched
+        x0, y0 = max(xi, 0), max(yi, 0)
+        x1, y1 = min(xi + w, target.width), min(yi + h, target.height)
+        inside = x1 > x0 and y1 > y0
         if pixels_arr is None:
+            block = self.renderer.read_pixels(target, x0, y0, x1 - x0, y1 - y0) if inside else None
             if block is not None and block.shape == (h, w, 4):
                 return block  # the renderer's new array is the result
             try:
@@ -327,26 +318,22 @@ class DrawAPI:
             if block is not None:
                 out[y0 - yi : y1 - yi, x0 - xi : x1 - xi] = block
             return out
-        if block is not None and w and h:
+        if inside:
             flat = pixels_arr.reshape(-1) if pixels_arr.flags.c_contiguous else None
             work = flat if flat is not None else pixels_arr.reshape(-1).copy()
             stride = F.row_stride(w, 4, align)
             view = np.lib.stride_tricks.as_strided(
                 work, shape=(h, w, 4), strides=(stride, 4, 1), writeable=True
             )
-            view[y0 - yi : y1 - yi, x0 - xi : x1 - xi] = block
+            dest = view[y0 - yi : y1 - yi, x0 - xi : x1 - xi]
+            into = getattr(self.renderer, "read_pixels_into", None)
+            if into is not None:  # straight into the caller's rows (Renderer protocol)
+                into(target, x0, y0, x1 - x0, y1 - y0, dest)
+            else:
+                dest[...] = self.renderer.read_pixels(target, x0, y0, x1 - x0, y1 - y0)
             if flat is None:
                 pixels_arr[...] = work.reshape(pixels_arr.shape)
         return pixels
-
-    def _read_block(
-        self: Any, target: RenderTarget, x: int, y: int, w: int, h: int
-    ) -> tuple[np.ndarray | None, tuple[int, int, int, int]]:
-        x0, y0 = max(x, 0), max(y, 0)
-        x1, y1 = min(x + w, target.width), min(y + h, target.height)
-        if x1 <= x0 or y1 <= y0:
-            return None, (x0, y0, x1, y1)
-        return self.renderer.read_pixels(target, x0, y0, x1 - x0, y1 - y0), (x0, y0, x1, y1)
 
 
 def _clamp_ref(ref: int) -> int:
