@@ -143,12 +143,6 @@ def stencil_op(op: int, s: np.ndarray, ref: int, smax: int) -> np.ndarray:
     return s
 
 
-def _face_select(front: np.ndarray, f_val, b_val):
-    if f_val is b_val:
-        return f_val
-    return np.where(front, f_val, b_val)
-
-
 def _stencil_face_test(face: StencilFace, s: np.ndarray, smax: int) -> np.ndarray:
     ref = min(max(int(face.ref), 0), smax)
     mask = int(face.value_mask) & smax

@@ -450,10 +450,16 @@ class SoftwareRenderer:
         if px is None:
             py, px = _split_sorted(pix, width)
         tri, px, py, pix = _by_primitive(tri, px, py, pix)
+        self._shade_winners(ctx, tri, px, py, None, pix)
+
+    def _shade_winners(self, ctx: _DrawContext, tri, px, py, zq, pix) -> None:
+        """``_shade_resolved`` over resolved winners without quads, in chunks of lanes."""
         step = self.chunk
         for s in range(0, tri.shape[0], step):
             e = s + step
-            self._shade_resolved(ctx, tri[s:e], px[s:e], py[s:e], None, None, pix[s:e])
+            self._shade_resolved(
+                ctx, tri[s:e], px[s:e], py[s:e], None, None if zq is None else zq[s:e], pix[s:e]
+            )
 
     def _distinct(self, pix: np.ndarray, size: int) -> bool:
         """Whether the flat pixel indices are pairwise distinct: lane i writes i into a stamp
@@ -578,13 +584,7 @@ class SoftwareRenderer:
             tri, px, py, touched = _by_primitive(tri, px, py, touched)
         else:
             tri, px, py, touched, zq = _by_primitive(tri, px, py, touched, zq)
-        step = self.chunk
-        for s in range(0, tri.shape[0], step):
-            e = s + step
-            self._shade_resolved(
-                ctx, tri[s:e], px[s:e], py[s:e], None, None if zq is None else zq[s:e],
-                touched[s:e],
-            )
+        self._shade_winners(ctx, tri, px, py, zq, touched)
 
     def _resolved_direct(self, ctx: _DrawContext, parts: list[tuple]) -> None:
         """``_draw_resolved`` without the scratch image: every fragment is its pixel's winner.
@@ -607,12 +607,7 @@ class SoftwareRenderer:
         if ctx.defer:
             self._defer_winners(ctx, pix, tri, zq, None, px, py)
             return
-        step = self.chunk
-        for s in range(0, tri.shape[0], step):
-            e = s + step
-            self._shade_resolved(
-                ctx, tri[s:e], px[s:e], py[s:e], None, None if zq is None else zq[s:e], pix[s:e]
-            )
+        self._shade_winners(ctx, tri, px, py, zq, pix)
 
     def _resolved_quads(self, ctx: _DrawContext, mode: str, sc2: np.ndarray, xlo, ylo, xhi, yhi):
         """2x2 quads straight from the per-pixel winner image: one quad per (block, winning
