@@ -537,19 +537,24 @@ def build_fragments(
     quads: bool = False,
     need_z: bool = True,
     need_frag_coord: bool = True,
+    compiled: bool = False,
 ) -> FragmentBatch:
     """Interpolate everything the fragment shader reads for lanes (tri, px, py).
 
     ``need_z`` False leaves ``z`` None (the caller has the quantised depth already);
     ``need_frag_coord`` False gives a zero ``frag_coord`` (a read-only broadcast) for shaders
     that do not read gl_FragCoord.  ``covered`` None means every lane is covered (a
-    read-only constant).
+    read-only constant).  ``compiled``: evaluate triangle lanes with the Numba kernel of
+    pipeline/compiled.py (the same operations; the caller checked it is available).
     """
     m = tri.shape[0]
     need_z = need_z or need_frag_coord
     nvar = varyings.shape[1]
     point = setup.kind == KIND_POINT
     bary = not point and bool(nvar or need_frag_coord)
+    if compiled and bary and tri.dtype == px.dtype == py.dtype == np.int64:
+        return _build_compiled(setup, win, varyings, tri, px, py, covered, quads, need_z,
+                               need_frag_coord)  # fmt: skip
     runs = _runs(tri) if (need_z or bary) else None
     z = _flat_z_lanes(setup, tri, px, py, runs) if need_z else None
     # planes evaluated together as rows of one (k, m) array: b1, b2 (barycentrics), z
@@ -645,6 +650,36 @@ def build_fragments(
         frag_coord,
         front,
         point_coord,
+        vary,
+        quads,
+        setup.draw_id,
+    )
+
+
+def _build_compiled(setup, win, varyings, tri, px, py, covered, quads, need_z, need_fc):
+    """``build_fragments`` of triangle lanes through ``compiled.interpolate_triangles``."""
+    from pywebgl.pipeline import compiled
+
+    m = tri.shape[0]
+    iw, v0, d = _tables(setup, win, varyings)
+    fa = _uniform_front(setup)
+    z, fc, vary, front = compiled.interpolate_triangles(
+        np.ascontiguousarray(tri), np.ascontiguousarray(px), np.ascontiguousarray(py),
+        _plane_table(setup), np.ascontiguousarray(iw, np.float64),
+        np.ascontiguousarray(v0, np.float32), np.ascontiguousarray(d, np.float32),
+        need_z, need_fc, None if fa is not None else setup.front,
+    )  # fmt: skip
+    if fa is not None:
+        front = _const_bool(m, fa)
+    return FragmentBatch(
+        tri,
+        px,
+        py,
+        _const_bool(m, True) if covered is None else covered,
+        z,
+        fc if need_fc else _zeros4(m),
+        front,
+        None,
         vary,
         quads,
         setup.draw_id,

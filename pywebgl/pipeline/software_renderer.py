@@ -38,6 +38,7 @@ from dataclasses import replace
 import numpy as np
 
 from pywebgl.glsl.interface import Sampler
+from pywebgl.pipeline import compiled as compiled_kernels
 from pywebgl.pipeline import gl
 from pywebgl.pipeline.assemble import assemble
 from pywebgl.pipeline.batches import (
@@ -67,6 +68,7 @@ from pywebgl.pipeline.framebuffer import read_pixels as fb_read_pixels
 from pywebgl.pipeline.interpolate import (
     _const,
     _const_bool,
+    _plane_table,
     _uniform_front,
     build_fragments,
     make_quads,
@@ -76,7 +78,7 @@ from pywebgl.pipeline.interpolate import (
     single_primitive,
 )
 from pywebgl.pipeline.memory import tune_malloc
-from pywebgl.pipeline.rasterize import DEFAULT_CHUNK, rasterize
+from pywebgl.pipeline.rasterize import DEFAULT_CHUNK, _raster_table, rasterize
 from pywebgl.pipeline.setup import (
     clip_rect,
     setup_lines,
@@ -156,7 +158,9 @@ class SoftwareRenderer:
 
     ``chunk`` bounds the fragments handled per NumPy batch (memory and cache);
     ``sampler_factory`` turns a TextureSnapshot into a Sampler; ``early_depth`` can be set
-    False to force the layered path (tests compare both).  ``defer`` enables deferred
+    False to force the layered path (tests compare both); ``compiled`` chooses the Numba
+    kernels of ``pipeline/compiled.py`` for the resolve-first loop (None: when available;
+    the NumPy path gives identical results).  ``defer`` enables deferred
     colour (module docstring): the owner of the storage must then call ``flush()`` before
     it reads or writes colour or texture storage other than through this renderer.
     """
@@ -167,9 +171,16 @@ class SoftwareRenderer:
         sampler_factory=None,
         early_depth: bool = True,
         defer: bool = False,
+        compiled: bool | None = None,
     ) -> None:
         tune_malloc()  # keep large temporaries in the heap (pipeline/memory.py)
         self.chunk = chunk
+        # the Numba kernels of pipeline/compiled.py (None: when Numba is there)
+        if compiled is None:
+            compiled = compiled_kernels.available()
+        elif compiled:
+            compiled_kernels.build()  # asked for explicitly: ImportError without Numba
+        self.compiled = compiled
         self.sampler_factory = sampler_factory or default_sampler_factory
         self.early_depth = early_depth
         self.defer = defer
@@ -479,6 +490,11 @@ class SoftwareRenderer:
 
     def _draw_resolved(self, ctx: _DrawContext, mode: str) -> None:
         views, setup = ctx.views, ctx.setup
+        if self.compiled and setup.kind == KIND_TRIANGLE and mode != "last_passing":
+            bits = views.target.depth_bits
+            if mode == "last" or (views.depth is not None and 0 < bits <= 24):
+                self._draw_resolved_compiled(ctx, mode)
+                return
         width = views.width
         height = views.target.height
         scratch = self._scratch_for(width * height)
@@ -585,6 +601,68 @@ class SoftwareRenderer:
         else:
             tri, px, py, touched, zq = _by_primitive(tri, px, py, touched, zq)
         self._shade_winners(ctx, tri, px, py, zq, touched)
+
+    def _draw_resolved_compiled(self, ctx: _DrawContext, mode: str) -> None:
+        """``_draw_resolved`` for triangles with the compiled kernels: one loop rasterizes,
+        keys, depth-tests and reduces every fragment into the scratch image, one scan
+        collects the winners (pipeline/compiled.py; identical results)."""
+        views, setup = ctx.views, ctx.setup
+        width = views.width
+        height = views.target.height
+        scratch = self._scratch_for(width * height)
+        bits = views.target.depth_bits
+        top = (1 << _PRIM_BITS) - 1
+        with_z = mode != "last"
+        flip = depth_key_max(bits) if mode in ("greater", "gequal") else None
+        order_top = None if mode in ("less", "greater") else top
+        test = compiled_kernels.TEST_CODES.get(mode, 0)
+        if ctx.disjoint and not ctx.quads:  # as _resolved_direct: no scratch image
+            pix, tri, zq, px, py, total = compiled_kernels.emit_triangles(
+                _raster_table(setup), _plane_table(setup)[:, 2], width, views.depth, test,
+                bits, with_z,
+            )  # fmt: skip
+            self.stats["fragments_rasterized"] += total
+            if pix.shape[0] == 0:
+                return
+            if ctx.defer:
+                self._defer_winners(ctx, pix, tri, zq, None, px, py)
+            else:
+                self._shade_winners(ctx, tri, px, py, zq, pix)
+            return
+        total = compiled_kernels.resolve_triangles(
+            _raster_table(setup), _plane_table(setup)[:, 2], width, scratch, views.depth,
+            test, bits, flip, order_top, _PRIM_BITS, with_z, ctx.disjoint,
+        )  # fmt: skip
+        self.stats["fragments_rasterized"] += total
+        if total == 0:
+            return
+        bbox = setup.bbox
+        live = (bbox[:, 2] >= bbox[:, 0]) & (bbox[:, 3] >= bbox[:, 1])
+        b = bbox[live] if not live.all() else bbox
+        box = (int(b[:, 0].min()), int(b[:, 1].min()), int(b[:, 2].max()), int(b[:, 3].max()))
+        if ctx.quads and not ctx.defer:
+            sc2 = scratch[: width * height].reshape(height, width)
+            self._resolved_quads(ctx, mode, sc2, *box)
+            return
+        # grouped by primitive when few primitives own many pixels (as _by_primitive)
+        ntri = setup.count
+        group = not ctx.quads and (ntri << 8) <= (box[2] - box[0] + 1) * (box[3] - box[1] + 1)
+        pix, tri, zq, px, py = compiled_kernels.collect_winners(
+            scratch, width, box, _PRIM_BITS, flip, order_top, ntri, group
+        )
+        if pix.shape[0] == 0:
+            return
+        if not with_z:
+            zq = None
+        if ctx.defer:
+            self._defer_winners(ctx, pix, tri, zq, box, px, py)
+            return
+        if not group:
+            if zq is None:
+                tri, px, py, pix = _by_primitive(tri, px, py, pix)
+            else:
+                tri, px, py, pix, zq = _by_primitive(tri, px, py, pix, zq)
+        self._shade_winners(ctx, tri, px, py, zq, pix)
 
     def _resolved_direct(self, ctx: _DrawContext, parts: list[tuple]) -> None:
         """``_draw_resolved`` without the scratch image: every fragment is its pixel's winner.
@@ -726,6 +804,7 @@ class SoftwareRenderer:
             ctx.quads,
             need_z=zq is None or traced,
             need_frag_coord=ctx.frag_coord or traced,
+            compiled=self.compiled,
         )
         out = shade_fragments(ctx.call.executable, batch, ctx.call.uniforms, ctx.samplers)
         if traced:
@@ -763,6 +842,7 @@ class SoftwareRenderer:
             ctx.quads,
             need_z=ctx.depth_on or self.tracer is not None,
             need_frag_coord=ctx.frag_coord or self.tracer is not None,
+            compiled=self.compiled,
         )
         out = shade_fragments(ctx.call.executable, batch, ctx.call.uniforms, ctx.samplers)
         if self.tracer:

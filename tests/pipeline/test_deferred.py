@@ -79,11 +79,14 @@ def _texture(gl, rng: np.random.Generator, size: int):
     return tex
 
 
-def run_stream(seed: int, defer: bool, calm: bool = False) -> tuple[list[np.ndarray], dict]:
+def run_stream(
+    seed: int, defer: bool, calm: bool = False, compiled: bool | None = None
+) -> tuple[list[np.ndarray], dict]:
     """Execute the command stream of ``seed``; return every readback and the stats.
-    ``calm`` streams are mostly draws, so long runs of deferred draws build up."""
+    ``calm`` streams are mostly draws, so long runs of deferred draws build up;
+    ``compiled`` as SoftwareRenderer's (tests/pipeline/test_compiled.py)."""
     rng = np.random.default_rng(seed)
-    renderer = SoftwareRenderer(defer=defer)
+    renderer = SoftwareRenderer(defer=defer, compiled=compiled)
     canvas = Canvas(W, H)
     gl = canvas.getContext("webgl", {"stencil": True, "preserveDrawingBuffer": True},
                            renderer=renderer)  # fmt: skip

@@ -36,7 +36,7 @@ def _draws(w, h, seed, n):
 
 def _render(draws, w, h, st, early):
     t = target(w, h, depth=0.6, clear=(0.1, 0.2, 0.3, 0.4))
-    r = SoftwareRenderer(early_depth=early)
+    r = SoftwareRenderer(early_depth=early, compiled=False)  # the NumPy paths under test
     for mode, pos, col in draws:
         r.draw(draw_call(PassThrough(), mode, pos, col, tgt=t, state=st))
     return t

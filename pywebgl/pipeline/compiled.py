@@ -1,0 +1,430 @@
+"""Optional compiled kernels (Numba) for the resolve-first hot loop: rasterize -> depth key ->
+early depth test -> per-pixel minimum, and the winner scan after it.
+
+The NumPy stages stay the definition and the oracle: every kernel here evaluates the same
+integer and IEEE operations in the same order as its NumPy counterpart (named in each
+docstring), so results are bit-identical, and ``tests/pipeline/test_compiled.py`` checks
+that on random draws.  Without Numba (``pip install 'pywebgl[fast]'`` brings it), or with
+``PYWEBGL_COMPILED=0`` in the environment, ``available()`` is False and the renderer takes
+the NumPy path.  Kernels compile on first use and are cached on disk (``cache=True``).
+
+Why a compiled path: a resolve-first draw costs ~10 NumPy passes per fragment (spans,
+expansion, z plane, clamp, quantise, key, scatter-minimum, scan); a scene of a few small
+draws pays that plus NumPy's fixed cost per call, which is where the small lesson scenes
+spent most of their time.  One loop per draw visits each fragment once.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from pywebgl.pipeline.framebuffer import depth_is_float
+
+_KERNELS = None  # the compiled functions, built on first use
+_STATE = {"tried": False, "ok": False}
+
+# depth test codes of ``resolve_triangles`` (0: none)
+TEST_CODES = {"less": 1, "lequal": 2, "greater": 3, "gequal": 4}
+
+_INT64_MIN = np.iinfo(np.int64).min
+KEY_MAX = np.iinfo(np.int64).max
+
+
+def available() -> bool:
+    """Whether the compiled kernels can be used (Numba importable, not disabled)."""
+    if not _STATE["tried"]:
+        _STATE["tried"] = True
+        if os.environ.get("PYWEBGL_COMPILED", "1").strip().lower() in ("0", "false", "no", "off"):
+            _STATE["ok"] = False
+        else:
+            try:
+                build()
+                _STATE["ok"] = True
+            except Exception:  # no Numba, or a Numba that cannot compile here: NumPy path
+                _STATE["ok"] = False
+    return _STATE["ok"]
+
+
+def set_enabled(flag: bool) -> None:
+    """Switch the compiled path on or off for this process (tests and benchmarks)."""
+    if flag:
+        _STATE["tried"] = False
+        os.environ.pop("PYWEBGL_COMPILED", None)
+        available()
+    else:
+        _STATE["tried"] = True
+        _STATE["ok"] = False
+
+
+def build() -> None:
+    """Compile (or load from the cache) the kernels; ImportError without Numba."""
+    global _KERNELS
+    if _KERNELS is not None:
+        return
+    import numba  # noqa: F401  (ImportError -> not available)
+    from numba import njit
+
+    opts = {"cache": True, "nogil": True, "error_model": "numpy", "boundscheck": False}
+
+    @njit(**opts)
+    def _span(T, t, py):
+        """Row ``py`` of triangle ``t``: (first, last) covered column (rasterize._spans: the
+        same floor divisions; NumPy's integer division by zero gives 0)."""
+        q0 = (T[0, t] * py + T[4, t]) // T[8, t] if T[8, t] != 0 else 0
+        q1 = (T[1, t] * py + T[5, t]) // T[9, t] if T[9, t] != 0 else 0
+        q2 = (T[2, t] * py + T[6, t]) // T[10, t] if T[10, t] != 0 else 0
+        q3 = (T[3, t] * py + T[7, t]) // T[11, t] if T[11, t] != 0 else 0
+        return max(-min(q0, q1), T[12, t]), min(min(q2, q3), T[13, t])
+
+    @njit(**opts)
+    def _clamp01(z):
+        """np.minimum(np.maximum(z, 0.0), 1.0): NaN kept, +0.0 for both zeros."""
+        if z < 0.0:
+            z = 0.0
+        elif z == 0.0:
+            z = 0.0
+        if z > 1.0:
+            z = 1.0
+        return z
+
+    @njit(**opts)
+    def _depth_key(z, fkeys, max32, fbuf, fbits):
+        """Window z (float64, unclamped) -> depth key: interpolate._plane_z's clamp, then
+        framebuffer.quantize_depth
+        (unorm: float32 product, half to even, NaN -> INT64_MIN as NumPy's cast gives on
+        x86; ``fkeys`` (24-bit, float32 storage): the float32 bit pattern, NaN -> 0)."""
+        z = _clamp01(z)
+        if fkeys:
+            f = np.float32(z)
+            fbuf[0] = f if f == f else np.float32(0.0)
+            return np.int64(fbits[0])
+        f = np.float32(z) * max32
+        if f != f:
+            return np.int64(-9223372036854775807 - 1)
+        return np.int64(np.rint(f))
+
+    @njit(**opts)
+    def _stored_key(depth, depth_i32, p, fkeys, max64):
+        """framebuffer.stored_depth_keys of pixel ``p``."""
+        if fkeys:
+            return np.int64(depth_i32[p])
+        s = np.float64(depth[p]) * max64
+        if s != s:
+            return np.int64(-9223372036854775807 - 1)
+        return np.int64(np.rint(s))
+
+    @njit(**opts)
+    def _passes(test, a, b):
+        """fragment_ops.compare for the resolve-first funcs (1 LESS .. 4 GEQUAL)."""
+        if test == 1:
+            return a < b
+        if test == 2:
+            return a <= b
+        if test == 3:
+            return a > b
+        return a >= b
+
+    @njit(**opts)
+    def resolve_triangles(T, ys, n, zp, width, scratch, depth, depth_i32, test, fkeys,
+                          max32, max64, flip, top, prim_bits, zmode, disjoint):  # fmt: skip
+        """Per-pixel minimum keys of triangles 0..t-1 into ``scratch`` (flat int64, KEY_MAX
+        where empty): the key of interpolate.plane_z_sort_keys, (zk << prim_bits) | order
+        in wrapping int64 arithmetic, zk = _depth_key of (c0 + cx*px) + cy*py (or flip - zk),
+        order = tri (or top - tri).  ``zmode`` 0: key = top - tri, no z (the "last" mode).
+        ``test`` > 0: a fragment failing the depth test against ``depth`` is dropped before
+        the minimum; SoftwareRenderer tests the winner instead, which is equivalent because
+        the test is monotone in the key (the winner passes iff some fragment passes).
+        Returns the number of fragments covered."""
+        total = 0
+        fbuf = np.empty(1, np.float32)
+        fbits = fbuf.view(np.int32)
+        for t in range(ys.shape[0]):
+            zc, zx, zy = zp[t, 0], zp[t, 1], zp[t, 2]
+            order = t if top < 0 else top - t
+            for r in range(n[t]):
+                py = ys[t] + r
+                lo, hi = _span(T, t, py)
+                if hi < lo:
+                    continue
+                total += hi - lo + 1
+                row = py * width
+                yterm = zy * np.float64(py)
+                for px in range(lo, hi + 1):
+                    p = row + px
+                    key = np.int64(order)
+                    if zmode != 0:
+                        zk = _depth_key((zc + zx * np.float64(px)) + yterm, fkeys, max32,
+                                        fbuf, fbits)  # fmt: skip
+                        if flip >= 0:
+                            zk = flip - zk
+                        key = (zk << prim_bits) | order
+                        if test > 0:
+                            zu = key >> prim_bits  # what the NumPy path tests: from the key
+                            if flip >= 0:
+                                zu = flip - zu
+                            if not _passes(test, zu, _stored_key(depth, depth_i32, p, fkeys,
+                                                                 max64)):  # fmt: skip
+                                continue
+                    if disjoint or key < scratch[p]:
+                        scratch[p] = key
+        return total
+
+    @njit(**opts)
+    def emit_triangles(T, ys, n, zp, width, depth, depth_i32, test, fkeys, max32, max64,
+                       zmode):  # fmt: skip
+        """The fragments of disjoint triangles (no pixel covered twice: each is its pixel's
+        winner) that pass the depth test, in rasterizer order: (pix, tri, zq, px, py,
+        covered count).  As SoftwareRenderer._resolved_direct: zq = the unshifted
+        _depth_key, tested against the buffer as it is."""
+        total = 0
+        for t in range(ys.shape[0]):
+            for r in range(n[t]):
+                lo, hi = _span(T, t, ys[t] + r)
+                if hi >= lo:
+                    total += hi - lo + 1
+        pix = np.empty(total, np.int64)
+        tri = np.empty(total, np.int64)
+        zq = np.empty(total, np.int64)
+        xs = np.empty(total, np.int64)
+        yv = np.empty(total, np.int64)
+        fbuf = np.empty(1, np.float32)
+        fbits = fbuf.view(np.int32)
+        m = 0
+        for t in range(ys.shape[0]):
+            zc, zx, zy = zp[t, 0], zp[t, 1], zp[t, 2]
+            for r in range(n[t]):
+                py = ys[t] + r
+                lo, hi = _span(T, t, py)
+                row = py * width
+                yterm = zy * np.float64(py)
+                for px in range(lo, hi + 1):
+                    p = row + px
+                    zk = np.int64(0)
+                    if zmode != 0:
+                        zk = _depth_key((zc + zx * np.float64(px)) + yterm, fkeys, max32,
+                                        fbuf, fbits)  # fmt: skip
+                        if test > 0 and not _passes(
+                            test, zk, _stored_key(depth, depth_i32, p, fkeys, max64)
+                        ):
+                            continue
+                    pix[m] = p
+                    tri[m] = t
+                    zq[m] = zk
+                    xs[m] = px
+                    yv[m] = py
+                    m += 1
+        return pix[:m], tri[:m], zq[:m], xs[:m], yv[:m], total
+
+    @njit(**opts)
+    def collect_winners(scratch, width, x0, y0, x1, y1, prim_bits, flip, top, ntri, group):
+        """The pixels of rows y0..y1, columns x0..x1 holding a key, with their primitive
+        (``key & mask``, or ``top - that`` when top >= 0), unflipped depth key and
+        coordinates; their scratch entries are reset to KEY_MAX.  In pixel order (the
+        NumPy path: flatnonzero over the rows, take, shift, mask), or with ``group``
+        grouped by primitive, pixel order within each (a stable counting sort: what
+        SoftwareRenderer's _by_primitive does with argsort)."""
+        mask = (np.int64(1) << prim_bits) - 1
+        kmax = np.int64(9223372036854775807)
+        start = np.zeros(ntri + 1, np.int64)
+        m = 0
+        for y in range(y0, y1 + 1):
+            row = y * width
+            for x in range(x0, x1 + 1):
+                k = scratch[row + x]
+                if k != kmax:
+                    m += 1
+                    if group:
+                        low = k & mask
+                        start[(low if top < 0 else top - low) + 1] += 1
+        if group:
+            for t in range(ntri):
+                start[t + 1] += start[t]
+        pix = np.empty(m, np.int64)
+        tri = np.empty(m, np.int64)
+        zq = np.empty(m, np.int64)
+        xs = np.empty(m, np.int64)
+        ysv = np.empty(m, np.int64)
+        j = 0
+        for y in range(y0, y1 + 1):
+            row = y * width
+            for x in range(x0, x1 + 1):
+                k = scratch[row + x]
+                if k == kmax:
+                    continue
+                scratch[row + x] = kmax
+                low = k & mask
+                t = low if top < 0 else top - low
+                if group:
+                    j = start[t]
+                    start[t] = j + 1
+                pix[j] = row + x
+                tri[j] = t
+                z = k >> prim_bits
+                zq[j] = flip - z if flip >= 0 else z
+                xs[j] = x
+                ysv[j] = y
+                if not group:
+                    j += 1
+        return pix, tri, zq, xs, ysv
+
+    @njit(**opts)
+    def interpolate_triangles(tri, px, py, pt, iw, v0, d, need_z, need_fc, front_src,
+                              z, fc, vary, front):  # fmt: skip
+        """interpolate.build_fragments for triangle lanes (ES 2.0.25 eq. 3.8), the same
+        operations in the same order: float64 planes b1, b2, z as (c0 + cx*px) + cy*py; z
+        clamped to [0, 1] (NaN kept); 1/w = (((1 - b1) - b2)*iw0 + b1*iw1) + b2*iw2;
+        l_k = float32((b_k*iw_k) / (1/w)); varyings (v0 + l1*e1) + l2*e2 in float32;
+        gl_FragCoord (x + .5, y + .5, z, 1/w) rounded to float32.  ``front`` is filled when
+        it has lanes (primitives of both facings)."""
+        nv = v0.shape[1]
+        for i in range(tri.shape[0]):
+            t = tri[i]
+            x = np.float64(px[i])
+            y = np.float64(py[i])
+            b1 = (pt[t, 0, 0] + pt[t, 0, 1] * x) + pt[t, 0, 2] * y
+            b2 = (pt[t, 1, 0] + pt[t, 1, 1] * x) + pt[t, 1, 2] * y
+            if need_z:
+                z[i] = _clamp01((pt[t, 2, 0] + pt[t, 2, 1] * x) + pt[t, 2, 2] * y)
+            q1 = b1 * iw[t, 1]
+            q2 = b2 * iw[t, 2]
+            inv_w = ((1.0 - b1) - b2) * iw[t, 0]
+            inv_w += q1
+            inv_w += q2
+            if nv:
+                l1 = np.float32(q1 / inv_w)
+                l2 = np.float32(q2 / inv_w)
+                for k in range(nv):
+                    vary[i, k] = (l1 * d[t, 0, k] + v0[t, k]) + l2 * d[t, 1, k]
+            if need_fc:
+                fc[i, 0] = np.float32(x + 0.5)
+                fc[i, 1] = np.float32(y + 0.5)
+                fc[i, 2] = np.float32(z[i])
+                fc[i, 3] = np.float32(inv_w)
+            if front.shape[0]:
+                front[i] = front_src[t]
+
+    _KERNELS = {
+        "resolve_triangles": resolve_triangles,
+        "collect_winners": collect_winners,
+        "interpolate_triangles": interpolate_triangles,
+        "emit_triangles": emit_triangles,
+    }
+
+
+_NO_DEPTH = np.zeros(1, np.float32)
+
+
+def resolve_triangles(
+    table: tuple[np.ndarray, np.ndarray, np.ndarray],
+    zplanes: np.ndarray,
+    width: int,
+    scratch: np.ndarray,
+    depth: np.ndarray | None,
+    test: int,
+    depth_bits: int,
+    flip: int | None,
+    top: int | None,
+    prim_bits: int,
+    with_z: bool,
+    disjoint: bool,
+) -> int:
+    """Rasterize a triangle setup's span ``table`` (rasterize._raster_table) and reduce its
+    keys into ``scratch``; see the kernel.  ``zplanes``: (t, 3) float64 window-z planes
+    (c0, cx, cy); ``depth``: the flat float32 depth buffer when ``test`` > 0; integer
+    ``depth_bits``: the target's (framebuffer.py "depth storage": 24 is float32 keys)."""
+    T, ys, n = table
+    fkeys = depth_is_float(depth_bits)
+    maxv = 0 if fkeys or not depth_bits else (1 << depth_bits) - 1
+    if depth is None or test <= 0:
+        depth = _NO_DEPTH
+    return int(
+        _KERNELS["resolve_triangles"](
+            np.ascontiguousarray(T, np.int64),
+            np.ascontiguousarray(ys, np.int64),
+            np.ascontiguousarray(n, np.int64),
+            np.ascontiguousarray(zplanes, np.float64),
+            width,
+            scratch,
+            depth,
+            depth.view(np.int32),
+            test,
+            fkeys,
+            np.float32(maxv),
+            float(maxv),
+            -1 if flip is None else flip,
+            -1 if top is None else top,
+            prim_bits,
+            1 if with_z else 0,
+            disjoint,
+        )
+    )
+
+
+def emit_triangles(
+    table: tuple[np.ndarray, np.ndarray, np.ndarray],
+    zplanes: np.ndarray,
+    width: int,
+    depth: np.ndarray | None,
+    test: int,
+    depth_bits: int,
+    with_z: bool,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray, np.ndarray, int]:
+    """(pix, tri, zq or None, px, py, covered) of disjoint triangles; see the kernel and
+    ``resolve_triangles`` for the arguments."""
+    T, ys, n = table
+    fkeys = depth_is_float(depth_bits)
+    maxv = 0 if fkeys or not depth_bits else (1 << depth_bits) - 1
+    if depth is None or test <= 0:
+        depth = _NO_DEPTH
+    pix, tri, zq, px, py, total = _KERNELS["emit_triangles"](
+        np.ascontiguousarray(T, np.int64), np.ascontiguousarray(ys, np.int64),
+        np.ascontiguousarray(n, np.int64), np.ascontiguousarray(zplanes, np.float64), width,
+        depth, depth.view(np.int32), test, fkeys, np.float32(maxv), float(maxv),
+        1 if with_z else 0,
+    )  # fmt: skip
+    return pix, tri, zq if with_z else None, px, py, int(total)
+
+
+def collect_winners(
+    scratch: np.ndarray, width: int, box: tuple[int, int, int, int], prim_bits: int,
+    flip: int | None, top: int | None, ntri: int, group: bool,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
+    """(pix, tri, zq, px, py) of the winners inside ``box`` = (xlo, ylo, xhi, yhi) of a
+    setup of ``ntri`` primitives, in pixel order or (``group``) grouped by primitive; their
+    scratch entries are reset.  See the kernel."""
+    x0, y0, x1, y1 = box
+    return _KERNELS["collect_winners"](
+        scratch, width, x0, y0, x1, y1, prim_bits,
+        -1 if flip is None else flip, -1 if top is None else top, ntri, group,
+    )  # fmt: skip
+
+
+_NO_FRONT = np.zeros(0, bool)
+
+
+def interpolate_triangles(
+    tri: np.ndarray, px: np.ndarray, py: np.ndarray, plane_table: np.ndarray,
+    inv_w: np.ndarray, v0: np.ndarray, dv: np.ndarray, need_z: bool, need_frag_coord: bool,
+    front: np.ndarray | None,
+) -> tuple[np.ndarray | None, np.ndarray | None, np.ndarray, np.ndarray | None]:  # fmt: skip
+    """(z, frag_coord, varyings, front lanes) of triangle lanes; see the kernel.  Tables as
+    interpolate._plane_table / _tables; ``front``: the per-primitive facing when the lanes'
+    primitives may differ in it (None: the caller knows it is uniform)."""
+    m = tri.shape[0]
+    nv = v0.shape[1]
+    z = np.empty(m, np.float64) if (need_z or need_frag_coord) else np.empty(0, np.float64)
+    fc = np.empty((m, 4), np.float32) if need_frag_coord else np.empty((0, 4), np.float32)
+    vary = np.empty((m, nv), np.float32)
+    fl = np.empty(m, bool) if front is not None else _NO_FRONT
+    _KERNELS["interpolate_triangles"](
+        tri, px, py, plane_table, inv_w, v0, dv, need_z or need_frag_coord, need_frag_coord,
+        front if front is not None else _NO_FRONT, z, fc, vary, fl,
+    )  # fmt: skip
+    return (
+        z if (need_z or need_frag_coord) else None,
+        fc if need_frag_coord else None,
+        vary,
+        fl if front is not None else None,
+    )

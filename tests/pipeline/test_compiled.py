@@ -1,0 +1,216 @@
+"""The compiled kernels (pipeline/compiled.py, Numba) against the NumPy path, their oracle:
+the same draws through ``SoftwareRenderer(compiled=True)`` and ``(compiled=False)`` must give
+identical colour, depth and stencil bytes and the same fragment counts.
+
+* random triangle draws straight into the renderer: every resolve-first mode (each depth
+  func, depth writes on and off, no depth test), 16-bit (unorm keys) and 24-bit (float32
+  keys) depth buffers, perspective w, triangles crossing the near/far planes and the
+  viewport, overlapping and disjoint primitives, both facings, gl_FragCoord, quads
+  (derivatives, mipmapped textures), NaN and huge coordinates;
+* the deferred-colour command streams of test_deferred.py through the real API and compiler;
+* lesson frames (built-in assets) - lesson 4 (overlapping faces), 10 (a world of many
+  triangles), 16 (render to texture with a 16-bit depth renderbuffer).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+pytest.importorskip("numba", reason="the compiled kernels need Numba (pip install '.[fast]')")
+
+from fakes import (  # noqa: E402
+    DerivColor,
+    FragCoordColor,
+    FrontFacingColor,
+    PassThrough,
+    Textured,
+    draw_call,
+    target,
+)
+from test_deferred import run_stream  # noqa: E402
+
+from pywebgl.pipeline import compiled, gl  # noqa: E402
+from pywebgl.pipeline.software_renderer import SoftwareRenderer  # noqa: E402
+from pywebgl.renderer import FixedFunctionState  # noqa: E402
+
+W, H = 64, 48
+FUNCS = [gl.NEVER, gl.LESS, gl.EQUAL, gl.LEQUAL, gl.GREATER, gl.NOTEQUAL, gl.GEQUAL, gl.ALWAYS]
+
+
+def _mipmapped_texture(rng):
+    from pywebgl.renderer import TextureSnapshot
+
+    levels = []
+    size = 16
+    while size >= 1:
+        levels.append(rng.integers(0, 256, (size, size, 4), dtype=np.uint8))
+        size //= 2
+    return TextureSnapshot(
+        target=gl.TEXTURE_2D, levels=[levels], min_filter=gl.LINEAR_MIPMAP_LINEAR,
+        mag_filter=gl.LINEAR, wrap_s=gl.REPEAT, wrap_t=gl.REPEAT, complete=True,
+    )  # fmt: skip
+
+
+def _random_draws(seed: int):
+    rng = np.random.default_rng(seed)
+    draws = []
+    for _ in range(int(rng.integers(4, 9))):
+        n = int(rng.integers(1, 40))
+        pos = np.empty((3 * n, 4))
+        w = rng.uniform(0.3, 3.0, 3 * n) if rng.random() < 0.6 else np.ones(3 * n)
+        pos[:, 0] = rng.uniform(-1.4, 1.4, 3 * n) * w
+        pos[:, 1] = rng.uniform(-1.4, 1.4, 3 * n) * w
+        zr = 1.3 if rng.random() < 0.3 else 0.95  # > 1: crossing near and far
+        pos[:, 2] = (np.repeat(rng.uniform(-zr, zr, n), 3) + rng.uniform(-0.3, 0.3, 3 * n)) * w
+        pos[:, 3] = w
+        if rng.random() < 0.15:
+            pos[:, 2] = 0.25 * w  # equal depths: ties between primitives and draws
+        if rng.random() < 0.05:
+            pos[int(rng.integers(3 * n)), 0] = np.nan
+        if rng.random() < 0.05:
+            pos[int(rng.integers(3 * n)), :2] *= 1e7
+        col = rng.uniform(-0.2, 1.2, (3 * n, 4)).astype(np.float32)
+        kind = int(rng.integers(5))
+        exe = [PassThrough(), FrontFacingColor(), FragCoordColor(), DerivColor(), Textured()][kind]
+        textures = {"uTex": [_mipmapped_texture(rng)]} if kind == 4 else None
+        depth_test = rng.random() < 0.85
+        st = FixedFunctionState(
+            viewport=(0, 0, W, H),
+            depth_test=depth_test,
+            depth_func=FUNCS[int(rng.choice(8, p=[.02, .35, .05, .25, .13, .03, .12, .05]))],
+            depth_mask=bool(rng.random() < 0.85),
+            cull_face=bool(rng.random() < 0.2),
+        )
+        mode = gl.TRIANGLES if rng.random() < 0.7 else gl.TRIANGLE_STRIP
+        draws.append((exe, mode, pos, col, st, textures))
+    return draws
+
+
+def _render(draws, depth_bits: int, compiled_on: bool, defer: bool):
+    t = target(W, H, depth_bits=depth_bits, clear=(0.1, 0.2, 0.3, 0.4), depth=0.7)
+    r = SoftwareRenderer(defer=defer, compiled=compiled_on)
+    for exe, mode, pos, col, st, textures in draws:
+        r.draw(draw_call(exe, mode, pos, col, tgt=t, state=st, textures=textures))
+    r.flush()
+    return t, r.stats
+
+
+@pytest.mark.parametrize("defer", [False, True])
+@pytest.mark.parametrize("depth_bits", [16, 24])
+@pytest.mark.parametrize("seed", range(12))
+def test_random_draws_match_numpy(seed, depth_bits, defer):
+    draws = _random_draws(seed)
+    a, sa = _render(draws, depth_bits, True, defer)
+    b, sb = _render(draws, depth_bits, False, defer)
+    np.testing.assert_array_equal(a.color, b.color)
+    np.testing.assert_array_equal(a.depth.view(np.uint32), b.depth.view(np.uint32))
+    assert sa == sb
+
+
+def test_compiled_path_is_taken():
+    """The kernels really run (else the comparisons above would compare NumPy with itself)."""
+    draws = _random_draws(3)
+    calls = []
+    real = compiled.resolve_triangles
+
+    def spy(*args, **kwargs):
+        calls.append(1)
+        return real(*args, **kwargs)
+
+    try:
+        compiled.resolve_triangles = spy
+        _render(draws, 24, True, True)
+    finally:
+        compiled.resolve_triangles = real
+    assert calls
+
+
+def test_many_overlapping_triangles_one_draw():
+    """A fan of 400 overlapping triangles over the whole target, LEQUAL and GREATER."""
+    rng = np.random.default_rng(7)
+    n = 400
+    pos = np.empty((3 * n, 4))
+    pos[:, :2] = rng.uniform(-1.2, 1.2, (3 * n, 2))
+    pos[:, 2] = rng.uniform(-0.9, 0.9, 3 * n)
+    pos[:, 3] = 1.0
+    col = rng.uniform(0, 1, (3 * n, 4)).astype(np.float32)
+    for func in (gl.LEQUAL, gl.GREATER):
+        st = FixedFunctionState(viewport=(0, 0, W, H), depth_test=True, depth_func=func)
+        draws = [(PassThrough(), gl.TRIANGLES, pos, col, st, None)]
+        a, sa = _render(draws, 24, True, False)
+        b, sb = _render(draws, 24, False, False)
+        np.testing.assert_array_equal(a.color, b.color)
+        np.testing.assert_array_equal(a.depth, b.depth)
+        assert sa == sb
+
+
+@pytest.mark.parametrize("defer", [False, True])
+@pytest.mark.parametrize("depth_bits", [16, 24])
+def test_same_geometry_twice_ties_with_the_buffer(depth_bits, defer):
+    """Multi-pass rendering: the second pass of the same triangles ties with the depth the
+    first wrote, so the funcs' equality cases decide every pixel (LESS/GREATER keep the first
+    colour where the first is in front, LEQUAL/GEQUAL/EQUAL take the second)."""
+    rng = np.random.default_rng(11)
+    n = 30
+    pos = np.empty((3 * n, 4))
+    w = rng.uniform(0.5, 2.0, 3 * n)
+    pos[:, :2] = rng.uniform(-1.1, 1.1, (3 * n, 2)) * w[:, None]
+    pos[:, 2] = rng.uniform(-0.9, 0.9, 3 * n) * w
+    pos[:, 3] = w
+    first = np.tile(np.float32([1, 0, 0, 1]), (3 * n, 1))
+    second = np.tile(np.float32([0, 1, 0, 1]), (3 * n, 1))
+    for func in (gl.LESS, gl.LEQUAL, gl.EQUAL, gl.GREATER, gl.GEQUAL):
+        st1 = FixedFunctionState(viewport=(0, 0, W, H), depth_test=True, depth_func=gl.LESS)
+        st2 = FixedFunctionState(viewport=(0, 0, W, H), depth_test=True, depth_func=func)
+        draws = [(PassThrough(), gl.TRIANGLES, pos, first, st1, None),
+                 (PassThrough(), gl.TRIANGLES, pos, second, st2, None)]  # fmt: skip
+        a, sa = _render(draws, depth_bits, True, defer)
+        b, sb = _render(draws, depth_bits, False, defer)
+        np.testing.assert_array_equal(a.color, b.color)
+        np.testing.assert_array_equal(a.depth, b.depth)
+        green = (a.color[..., 1] == 255).mean()
+        if func == gl.LESS:
+            assert green == 0.0
+        elif func in (gl.LEQUAL, gl.EQUAL):
+            assert green > 0.3  # (GREATER/GEQUAL also pass where a triangle lies behind)
+
+
+@pytest.mark.parametrize("seed", [0, 3, 5, 9])
+def test_api_streams_match_numpy(seed):
+    for defer in (True, False):
+        a, stats_a = run_stream(seed, defer=defer, calm=True, compiled=True)
+        b, stats_b = run_stream(seed, defer=defer, calm=True, compiled=False)
+        assert len(a) == len(b)
+        for x, y in zip(a, b, strict=True):
+            np.testing.assert_array_equal(x, y)
+        assert stats_a == stats_b
+
+
+@pytest.mark.parametrize("lesson", [4, 10, 16])
+def test_lesson_frames_match_numpy(lesson):
+    from pywebgl import Canvas
+    from pywebgl.lessons.host import FORCED_REFERENCE_ATTRIBUTES, LessonHost
+
+    frames = []
+    for on in (True, False):
+        canvas = Canvas(500, 500)
+        canvas.getContext("webgl", FORCED_REFERENCE_ATTRIBUTES,
+                          renderer=SoftwareRenderer(defer=True, compiled=on))  # fmt: skip
+        host = LessonHost(lesson, canvas=canvas, context_attributes=FORCED_REFERENCE_ATTRIBUTES)
+        host.start()
+        for _ in range(2):
+            host.step(40)
+        frames.append(host.frame())
+    assert frames[0].any()
+    np.testing.assert_array_equal(frames[0], frames[1])
+
+
+def test_disabled_by_environment(monkeypatch):
+    monkeypatch.setenv("PYWEBGL_COMPILED", "0")
+    monkeypatch.setitem(compiled._STATE, "tried", False)
+    assert compiled.available() is False
+    assert SoftwareRenderer().compiled is False
+    monkeypatch.delenv("PYWEBGL_COMPILED")
+    monkeypatch.setitem(compiled._STATE, "tried", False)
+    assert compiled.available() is True
