@@ -128,7 +128,8 @@ def build() -> None:
 
     @njit(**opts)
     def resolve_triangles(T, ys, n, zp, width, scratch, depth, depth_i32, test, fkeys,
-                          max32, max64, flip, top, prim_bits, zmode, disjoint):  # fmt: skip
+                          max32, max64, flip, top, prim_bits, zmode, disjoint,
+                          touched):  # fmt: skip
         """Per-pixel minimum keys of triangles 0..t-1 into ``scratch`` (flat int64, KEY_MAX
         where empty): the key of interpolate.plane_z_sort_keys, (zk << prim_bits) | order
         in wrapping int64 arithmetic, zk = _depth_key of (c0 + cx*px) + cy*py (or flip - zk),
@@ -136,8 +137,11 @@ def build() -> None:
         ``test`` > 0: a fragment failing the depth test against ``depth`` is dropped before
         the minimum; SoftwareRenderer tests the winner instead, which is equivalent because
         the test is monotone in the key (the winner passes iff some fragment passes).
-        Returns the number of fragments covered."""
+        Each pixel that receives its first key is appended to ``touched`` (room for every
+        pixel of the draw's box).  Returns (fragments covered, pixels touched)."""
         total = 0
+        m = 0
+        kmax = np.int64(9223372036854775807)
         fbuf = np.empty(1, np.float32)
         fbits = fbuf.view(np.int32)
         for t in range(ys.shape[0]):
@@ -167,9 +171,13 @@ def build() -> None:
                             if not _passes(test, zu, _stored_key(depth, depth_i32, p, fkeys,
                                                                  max64)):  # fmt: skip
                                 continue
-                    if disjoint or key < scratch[p]:
+                    old = scratch[p]
+                    if disjoint or key < old:
                         scratch[p] = key
-        return total
+                        if old == kmax:
+                            touched[m] = p
+                            m += 1
+        return total, m
 
     @njit(**opts)
     def emit_triangles(T, ys, n, zp, width, depth, depth_i32, test, fkeys, max32, max64,
@@ -218,56 +226,31 @@ def build() -> None:
         return pix[:m], tri[:m], zq[:m], xs[:m], yv[:m], total
 
     @njit(**opts)
-    def collect_winners(scratch, width, x0, y0, x1, y1, prim_bits, flip, top, ntri, group):
-        """The pixels of rows y0..y1, columns x0..x1 holding a key, with their primitive
-        (``key & mask``, or ``top - that`` when top >= 0), unflipped depth key and
-        coordinates; their scratch entries are reset to KEY_MAX.  In pixel order (the
-        NumPy path: flatnonzero over the rows, take, shift, mask), or with ``group``
-        grouped by primitive, pixel order within each (a stable counting sort: what
-        SoftwareRenderer's _by_primitive does with argsort)."""
+    def collect_winners(scratch, touched, width, prim_bits, flip, top):
+        """The winners of the pixels ``touched`` (in that order): flat pixel, primitive
+        (``key & mask``, or ``top - that`` when top >= 0), unflipped depth key, x, y; their
+        scratch entries are reset to KEY_MAX.  (The NumPy path: flatnonzero over the rows,
+        take, shift, mask; the order of winners does not change any result - they are
+        distinct pixels, shaded independently.)"""
         mask = (np.int64(1) << prim_bits) - 1
         kmax = np.int64(9223372036854775807)
-        start = np.zeros(ntri + 1, np.int64)
-        m = 0
-        for y in range(y0, y1 + 1):
-            row = y * width
-            for x in range(x0, x1 + 1):
-                k = scratch[row + x]
-                if k != kmax:
-                    m += 1
-                    if group:
-                        low = k & mask
-                        start[(low if top < 0 else top - low) + 1] += 1
-        if group:
-            for t in range(ntri):
-                start[t + 1] += start[t]
-        pix = np.empty(m, np.int64)
+        m = touched.shape[0]
         tri = np.empty(m, np.int64)
         zq = np.empty(m, np.int64)
         xs = np.empty(m, np.int64)
-        ysv = np.empty(m, np.int64)
-        j = 0
-        for y in range(y0, y1 + 1):
-            row = y * width
-            for x in range(x0, x1 + 1):
-                k = scratch[row + x]
-                if k == kmax:
-                    continue
-                scratch[row + x] = kmax
-                low = k & mask
-                t = low if top < 0 else top - low
-                if group:
-                    j = start[t]
-                    start[t] = j + 1
-                pix[j] = row + x
-                tri[j] = t
-                z = k >> prim_bits
-                zq[j] = flip - z if flip >= 0 else z
-                xs[j] = x
-                ysv[j] = y
-                if not group:
-                    j += 1
-        return pix, tri, zq, xs, ysv
+        yv = np.empty(m, np.int64)
+        for j in range(m):
+            p = touched[j]
+            k = scratch[p]
+            scratch[p] = kmax
+            low = k & mask
+            tri[j] = low if top < 0 else top - low
+            z = k >> prim_bits
+            zq[j] = flip - z if flip >= 0 else z
+            y = p // width
+            yv[j] = y
+            xs[j] = p - y * width
+        return tri, zq, xs, yv
 
     @njit(**opts)
     def interpolate_triangles(tri, px, py, pt, iw, v0, d, need_z, need_fc, front_src,
@@ -305,7 +288,26 @@ def build() -> None:
             if front.shape[0]:
                 front[i] = front_src[t]
 
+    @njit(**opts)
+    def write_rgba8(words, pix, color, sel, has_sel):
+        """fragment_ops.write_fragments' RGBA8 store without blending or a colour mask:
+        framebuffer.encode_color (clamp to [0, 1] with NaN -> 0, float32 product by 255,
+        half-to-even rounding) packed little-endian into the pixel's 32-bit word."""
+        s255 = np.float32(255.0)
+        for j in range(pix.shape[0]):
+            i = sel[j] if has_sel else j
+            word = np.uint32(0)
+            for ch in range(4):
+                v = color[i, ch]
+                if v != v or v < np.float32(0.0):
+                    v = np.float32(0.0)
+                elif v > np.float32(1.0):
+                    v = np.float32(1.0)
+                word |= np.uint32(np.rint(v * s255)) << np.uint32(8 * ch)
+            words[pix[j]] = word
+
     _KERNELS = {
+        "write_rgba8": write_rgba8,
         "resolve_triangles": resolve_triangles,
         "collect_winners": collect_winners,
         "interpolate_triangles": interpolate_triangles,
@@ -329,37 +331,28 @@ def resolve_triangles(
     prim_bits: int,
     with_z: bool,
     disjoint: bool,
-) -> int:
+    room: int,
+) -> tuple[int, np.ndarray]:
     """Rasterize a triangle setup's span ``table`` (rasterize._raster_table) and reduce its
-    keys into ``scratch``; see the kernel.  ``zplanes``: (t, 3) float64 window-z planes
-    (c0, cx, cy); ``depth``: the flat float32 depth buffer when ``test`` > 0; integer
-    ``depth_bits``: the target's (framebuffer.py "depth storage": 24 is float32 keys)."""
+    keys into ``scratch``; see the kernel.  Returns (fragments covered, the pixels touched:
+    flat indices, each once); ``room``: at most that many pixels can be touched.
+    ``zplanes``: (t, 3) float64 window-z planes (c0, cx, cy); ``depth``: the flat float32
+    depth buffer when ``test`` > 0; ``depth_bits``: the target's (framebuffer.py "depth
+    storage": 24 is float32 keys)."""
     T, ys, n = table
     fkeys = depth_is_float(depth_bits)
     maxv = 0 if fkeys or not depth_bits else (1 << depth_bits) - 1
     if depth is None or test <= 0:
         depth = _NO_DEPTH
-    return int(
-        _KERNELS["resolve_triangles"](
-            np.ascontiguousarray(T, np.int64),
-            np.ascontiguousarray(ys, np.int64),
-            np.ascontiguousarray(n, np.int64),
-            np.ascontiguousarray(zplanes, np.float64),
-            width,
-            scratch,
-            depth,
-            depth.view(np.int32),
-            test,
-            fkeys,
-            np.float32(maxv),
-            float(maxv),
-            -1 if flip is None else flip,
-            -1 if top is None else top,
-            prim_bits,
-            1 if with_z else 0,
-            disjoint,
-        )
-    )
+    touched = np.empty(room, np.int64)
+    total, m = _KERNELS["resolve_triangles"](
+        np.ascontiguousarray(T, np.int64), np.ascontiguousarray(ys, np.int64),
+        np.ascontiguousarray(n, np.int64), np.ascontiguousarray(zplanes, np.float64), width,
+        scratch, depth, depth.view(np.int32), test, fkeys, np.float32(maxv), float(maxv),
+        -1 if flip is None else flip, -1 if top is None else top, prim_bits,
+        1 if with_z else 0, disjoint, touched,
+    )  # fmt: skip
+    return int(total), touched[:m]
 
 
 def emit_triangles(
@@ -388,17 +381,16 @@ def emit_triangles(
 
 
 def collect_winners(
-    scratch: np.ndarray, width: int, box: tuple[int, int, int, int], prim_bits: int,
-    flip: int | None, top: int | None, ntri: int, group: bool,
+    scratch: np.ndarray, touched: np.ndarray, width: int, prim_bits: int, flip: int | None,
+    top: int | None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
-    """(pix, tri, zq, px, py) of the winners inside ``box`` = (xlo, ylo, xhi, yhi) of a
-    setup of ``ntri`` primitives, in pixel order or (``group``) grouped by primitive; their
-    scratch entries are reset.  See the kernel."""
-    x0, y0, x1, y1 = box
-    return _KERNELS["collect_winners"](
-        scratch, width, x0, y0, x1, y1, prim_bits,
-        -1 if flip is None else flip, -1 if top is None else top, ntri, group,
+    """(pix, tri, zq, px, py) of the winners of the ``touched`` pixels; their scratch
+    entries are reset.  See the kernel."""
+    tri, zq, px, py = _KERNELS["collect_winners"](
+        scratch, touched, width, prim_bits, -1 if flip is None else flip,
+        -1 if top is None else top,
     )  # fmt: skip
+    return touched, tri, zq, px, py
 
 
 _NO_FRONT = np.zeros(0, bool)
@@ -428,3 +420,17 @@ def interpolate_triangles(
         vary,
         fl if front is not None else None,
     )
+
+
+_NO_SEL = np.zeros(0, np.int64)
+
+
+def write_rgba8(
+    words: np.ndarray, pix: np.ndarray, color: np.ndarray, sel: np.ndarray | None
+) -> None:
+    """Store float32 colours (m, 4) (lanes ``sel`` of them, when given, one per entry of
+    ``pix``) as RGBA8 words at ``pix`` of the flat uint32 colour view; see the kernel."""
+    _KERNELS["write_rgba8"](
+        words, pix, color, _NO_SEL if sel is None else sel.astype(np.int64, copy=False),
+        sel is not None,
+    )  # fmt: skip

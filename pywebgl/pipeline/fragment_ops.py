@@ -452,10 +452,13 @@ def write_fragments(
     zq: np.ndarray,
     color: np.ndarray,
     sel: np.ndarray | None = None,
+    compiled: bool = False,
 ) -> None:
     """The writes of fragments on distinct pixels that passed every test: depth (depthMask),
     blending, colour mask.  With ``sel`` only those lanes are written (per-lane conversions
-    run over all lanes first, then 1-D selections: cheaper than selecting (k, 4) rows)."""
+    run over all lanes first, then 1-D selections: cheaper than selecting (k, 4) rows).
+    ``compiled``: plain RGBA8 writes go through the Numba kernel of pipeline/compiled.py
+    (the same conversion; the caller checked it is available)."""
     if sel is not None:
         pix = pix[sel]
     if state.depth_test and views.has_depth and state.depth_mask:
@@ -503,6 +506,13 @@ def write_fragments(
                 .view(np.uint8)
                 .reshape(-1, 4),
             )
+        return
+    elif (compiled and fmt == "RGBA8" and views.color is not None and np.little_endian
+          and all(mask) and color.dtype == np.float32 and color.ndim == 2
+          and color.shape[1] == 4):  # fmt: skip
+        from pywebgl.pipeline import compiled as kernels
+
+        kernels.write_rgba8(views.color, pix, color, sel)
         return
     else:
         new = encode_color(color, fmt)

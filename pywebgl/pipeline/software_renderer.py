@@ -460,7 +460,8 @@ class SoftwareRenderer:
             return
         if px is None:
             py, px = _split_sorted(pix, width)
-        tri, px, py, pix = _by_primitive(tri, px, py, pix)
+        if not self.compiled:  # (compiled interpolation does not need runs)
+            tri, px, py, pix = _by_primitive(tri, px, py, pix)
         self._shade_winners(ctx, tri, px, py, None, pix)
 
     def _shade_winners(self, ctx: _DrawContext, tri, px, py, zq, pix) -> None:
@@ -604,8 +605,9 @@ class SoftwareRenderer:
 
     def _draw_resolved_compiled(self, ctx: _DrawContext, mode: str) -> None:
         """``_draw_resolved`` for triangles with the compiled kernels: one loop rasterizes,
-        keys, depth-tests and reduces every fragment into the scratch image, one scan
-        collects the winners (pipeline/compiled.py; identical results)."""
+        keys, depth-tests and reduces every fragment into the scratch image and lists the
+        pixels it touched, a second reads their winners (pipeline/compiled.py; identical
+        results).  Disjoint primitives without quads emit their fragments directly."""
         views, setup = ctx.views, ctx.setup
         width = views.width
         height = views.target.height
@@ -629,39 +631,32 @@ class SoftwareRenderer:
             else:
                 self._shade_winners(ctx, tri, px, py, zq, pix)
             return
-        total = compiled_kernels.resolve_triangles(
-            _raster_table(setup), _plane_table(setup)[:, 2], width, scratch, views.depth,
-            test, bits, flip, order_top, _PRIM_BITS, with_z, ctx.disjoint,
-        )  # fmt: skip
-        self.stats["fragments_rasterized"] += total
-        if total == 0:
-            return
         bbox = setup.bbox
         live = (bbox[:, 2] >= bbox[:, 0]) & (bbox[:, 3] >= bbox[:, 1])
+        if not live.any():
+            return
         b = bbox[live] if not live.all() else bbox
         box = (int(b[:, 0].min()), int(b[:, 1].min()), int(b[:, 2].max()), int(b[:, 3].max()))
+        room = (box[2] - box[0] + 1) * (box[3] - box[1] + 1)
+        total, touched = compiled_kernels.resolve_triangles(
+            _raster_table(setup), _plane_table(setup)[:, 2], width, scratch, views.depth,
+            test, bits, flip, order_top, _PRIM_BITS, with_z, ctx.disjoint, room,
+        )  # fmt: skip
+        self.stats["fragments_rasterized"] += total
+        if touched.shape[0] == 0:
+            return
         if ctx.quads and not ctx.defer:
             sc2 = scratch[: width * height].reshape(height, width)
             self._resolved_quads(ctx, mode, sc2, *box)
             return
-        # grouped by primitive when few primitives own many pixels (as _by_primitive)
-        ntri = setup.count
-        group = not ctx.quads and (ntri << 8) <= (box[2] - box[0] + 1) * (box[3] - box[1] + 1)
         pix, tri, zq, px, py = compiled_kernels.collect_winners(
-            scratch, width, box, _PRIM_BITS, flip, order_top, ntri, group
+            scratch, touched, width, _PRIM_BITS, flip, order_top
         )
-        if pix.shape[0] == 0:
-            return
         if not with_z:
             zq = None
         if ctx.defer:
             self._defer_winners(ctx, pix, tri, zq, box, px, py)
             return
-        if not group:
-            if zq is None:
-                tri, px, py, pix = _by_primitive(tri, px, py, pix)
-            else:
-                tri, px, py, pix, zq = _by_primitive(tri, px, py, pix, zq)
         self._shade_winners(ctx, tri, px, py, zq, pix)
 
     def _resolved_direct(self, ctx: _DrawContext, parts: list[tuple]) -> None:
@@ -820,7 +815,7 @@ class SoftwareRenderer:
             pix += batch.px
         if zq is None:
             zq = quantize_depth(batch.z, ctx.views.target.depth_bits)
-        write_fragments(ctx.views, state, pix, zq, out.color, sel)
+        write_fragments(ctx.views, state, pix, zq, out.color, sel, self.compiled)
 
     def _draw_layers(self, ctx: _DrawContext) -> None:
         for cov in rasterize(ctx.setup, ctx.rect, self.chunk):

@@ -6,7 +6,7 @@ identical colour, depth and stencil bytes and the same fragment counts.
   func, depth writes on and off, no depth test), 16-bit (unorm keys) and 24-bit (float32
   keys) depth buffers, perspective w, triangles crossing the near/far planes and the
   viewport, overlapping and disjoint primitives, both facings, gl_FragCoord, quads
-  (derivatives, mipmapped textures), NaN and huge coordinates;
+  (derivatives, mipmapped textures), NaN and huge coordinates, NaN and infinite colours;
 * the deferred-colour command streams of test_deferred.py through the real API and compiler;
 * lesson frames (built-in assets) - lesson 4 (overlapping faces), 10 (a world of many
   triangles), 16 (render to texture with a 16-bit depth renderbuffer).
@@ -71,6 +71,8 @@ def _random_draws(seed: int):
         if rng.random() < 0.05:
             pos[int(rng.integers(3 * n)), :2] *= 1e7
         col = rng.uniform(-0.2, 1.2, (3 * n, 4)).astype(np.float32)
+        if rng.random() < 0.2:  # NaN and infinite colours: stored as 0 / clamped
+            col[int(rng.integers(3 * n)), int(rng.integers(4))] = rng.choice([np.nan, np.inf, -np.inf])
         kind = int(rng.integers(5))
         exe = [PassThrough(), FrontFacingColor(), FragCoordColor(), DerivColor(), Textured()][kind]
         textures = {"uTex": [_mipmapped_texture(rng)]} if kind == 4 else None
@@ -214,3 +216,28 @@ def test_disabled_by_environment(monkeypatch):
     monkeypatch.delenv("PYWEBGL_COMPILED")
     monkeypatch.setitem(compiled._STATE, "tried", False)
     assert compiled.available() is True
+
+
+def test_write_rgba8_matches_encode_color():
+    """The colour store kernel against framebuffer.encode_color on hard values: NaN, +-inf,
+    -0.0, out of range, and exact rounding ties (k + 0.5) / 255."""
+    from pywebgl.pipeline.framebuffer import encode_color
+
+    compiled.build()
+    rng = np.random.default_rng(5)
+    m = 4000
+    col = rng.uniform(-0.5, 1.5, (m, 4)).astype(np.float32)
+    ties = (rng.integers(0, 255, (m, 4)) + 0.5) / 255.0
+    pick = rng.random((m, 4))
+    col = np.where(pick < 0.3, ties.astype(np.float32), col)
+    specials = np.float32([np.nan, np.inf, -np.inf, -0.0, 0.0, 1.0, 1.0000001, -1e-30])
+    col = np.where(pick > 0.9, specials[rng.integers(0, 8, (m, 4))], col).astype(np.float32)
+    sel = np.sort(rng.choice(m, m // 2, replace=False))
+    for s in (None, sel):
+        k = m if s is None else s.shape[0]
+        pix = rng.permutation(m)[:k]
+        words = np.zeros(m, np.uint32)
+        compiled.write_rgba8(words, pix, col, s)
+        want = np.zeros(m, np.uint32)
+        want[pix] = encode_color(col if s is None else col[s], "RGBA8").view(np.uint32)[:, 0]
+        np.testing.assert_array_equal(words, want)
