@@ -306,7 +306,121 @@ def build() -> None:
                 word |= np.uint32(np.rint(v * s255)) << np.uint32(8 * ch)
             words[pix[j]] = word
 
+    @njit(**opts)
+    def setup_triangles(verts, prim, fx, fy, fz, ccw_front, cull, has_offset, off_factor,
+                        off_units, x0r, y0r, x1r, y1r, top_high, one, half):  # fmt: skip
+        """setup.setup_triangles / _setup_small for unclipped triangles (no repeated
+        ``prim``): facing, culling, counter-clockwise orientation, edges with the fill-rule
+        bias, barycentric and z planes (float64, polygon offset), clipped bounding boxes and
+        the rasterizer's span table (rasterize._raster_table via setup.slot_row), the same
+        integer and IEEE operations.  Returns (kept count, or -1 when ``prim`` repeats,
+        V, prim, front, planes (t, 9), edges (t, 9), bbox, T (t, 14), ys, n), rows
+        beyond the count unused."""
+        t = verts.shape[0]
+        V = np.empty((t, 3), np.int64)
+        P = np.empty(t, np.int64)
+        F = np.empty(t, np.bool_)
+        PL = np.empty((t, 9), np.float64)
+        E = np.empty((t, 9), np.int64)
+        BB = np.empty((t, 4), np.int64)
+        TT = np.empty((t, 14), np.int64)
+        YS = np.empty(t, np.int64)
+        NR = np.empty(t, np.int64)
+        for j in range(1, t):
+            if prim[j] == prim[j - 1]:
+                return -1, V, P, F, PL, E, BB, TT, YS, NR
+        k = 0
+        for j in range(t):
+            v0, v1, v2 = verts[j, 0], verts[j, 1], verts[j, 2]
+            xa, xb, xc = fx[v0], fx[v1], fx[v2]
+            ya, yb, yc = fy[v0], fy[v1], fy[v2]
+            area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
+            if area == 0:
+                continue
+            front = (area > 0) == ccw_front
+            if cull == 3 or (cull == 1 and front) or (cull == 2 and not front):
+                continue
+            if area < 0:  # counter-clockwise: swap vertices 1 and 2
+                v1, v2 = v2, v1
+                xb, xc = xc, xb
+                yb, yc = yc, yb
+                area = -area
+            af = np.float64(area)
+            by0 = max(-((half - min(ya, yb, yc)) // one), y0r)
+            by1 = min((max(ya, yb, yc) - half) // one, y1r - 1)
+            y0, y1 = by0, by1  # the rows to scan (a horizontal edge may narrow them)
+            bx0 = max(-((half - min(xa, xb, xc)) // one), x0r)
+            bx1 = min((max(xa, xb, xc) - half) // one, x1r - 1)
+            nlo = 0
+            nhi = 0
+            # edge e is opposite vertex e: (1 -> 2), (2 -> 0), (0 -> 1)
+            for e in range(3):
+                if e == 0:
+                    xs, ys_, xe, ye = xb, yb, xc, yc
+                elif e == 1:
+                    xs, ys_, xe, ye = xc, yc, xa, ya
+                else:
+                    xs, ys_, xe, ye = xa, ya, xb, yb
+                dx = xe - xs
+                dy = ye - ys_
+                c = dy * xs - dx * ys_
+                owner = (dx < 0) if top_high else (dx > 0)
+                cb = c if (dy < 0 or (dy == 0 and owner)) else c - 1
+                a = -dy
+                E[k, 3 * e] = a
+                E[k, 3 * e + 1] = dx
+                E[k, 3 * e + 2] = cb
+                if e > 0:
+                    r = 3 * (e - 1)
+                    PL[k, r] = np.float64(half * (dx - dy) + c) / af
+                    PL[k, r + 1] = np.float64(-one * dy) / af
+                    PL[k, r + 2] = np.float64(one * dx) / af
+                # span table slots (setup.slot_row): L1, L2 = the first and last edge with
+                # a > 0, U1, U2 = those with a < 0 (one edge of a sign fills both slots)
+                B = dx * one
+                C = dx * half + cb + a * half
+                if a > 0:
+                    if nlo == 0:
+                        TT[k, 0], TT[k, 4], TT[k, 8] = B, C, a * one
+                    TT[k, 1], TT[k, 5], TT[k, 9] = B, C, a * one
+                    nlo += 1
+                elif a < 0:
+                    if nhi == 0:
+                        TT[k, 2], TT[k, 6], TT[k, 10] = B, C, -a * one
+                    TT[k, 3], TT[k, 7], TT[k, 11] = B, C, -a * one
+                    nhi += 1
+                else:  # horizontal edge: rows with B*py + C >= 0 only
+                    cc = dx * half + cb
+                    if B > 0:
+                        y0 = max(y0, -(cc // B))
+                    else:
+                        y1 = min(y1, cc // -B)
+            za, zb, zc = fz[v0], fz[v1], fz[v2]
+            dz1 = zb - za
+            dz2 = zc - za
+            p6 = za + dz1 * PL[k, 0] + dz2 * PL[k, 3]
+            p7 = dz1 * PL[k, 1] + dz2 * PL[k, 4]
+            p8 = dz1 * PL[k, 2] + dz2 * PL[k, 5]
+            if has_offset:
+                a7, a8 = abs(p7), abs(p8)
+                m = a7 if (a7 >= a8 or a7 != a7) else a8  # np.maximum: NaN propagates
+                p6 += m * off_factor + off_units
+            PL[k, 6] = p6
+            PL[k, 7] = p7
+            PL[k, 8] = p8
+            BB[k, 0], BB[k, 1], BB[k, 2], BB[k, 3] = bx0, by0, bx1, by1
+            TT[k, 12] = bx0
+            TT[k, 13] = bx1
+            YS[k] = y0
+            NR[k] = y1 - y0 + 1 if (bx1 >= bx0 and y1 >= y0) else 0
+            V[k, 0], V[k, 1], V[k, 2] = v0, v1, v2
+            P[k] = prim[j]
+            F[k] = front
+            k += 1
+        return k, V, P, F, PL, E, BB, TT, YS, NR
+
     _KERNELS = {
+        "setup_triangles": setup_triangles,
         "write_rgba8": write_rgba8,
         "resolve_triangles": resolve_triangles,
         "collect_winners": collect_winners,
@@ -433,4 +547,32 @@ def write_rgba8(
     _KERNELS["write_rgba8"](
         words, pix, color, _NO_SEL if sel is None else sel.astype(np.int64, copy=False),
         sel is not None,
+    )  # fmt: skip
+
+
+_CULL_CODES = {None: 0, 0x0404: 1, 0x0405: 2, 0x0408: 3}  # FRONT, BACK, FRONT_AND_BACK
+
+
+def setup_triangles(
+    verts: np.ndarray, prim: np.ndarray, fx: np.ndarray, fy: np.ndarray, z: np.ndarray,
+    ccw_front: bool, cull: int | None, offset: tuple[float, float] | None,
+    rect: tuple[int, int, int, int], top_is_high_y: bool, one: int, half: int,
+) -> tuple | None:  # fmt: skip
+    """The kernel's setup of unclipped triangles as (count, V, prim, front, planes (9, k),
+    edges (3, 3, k), bbox (k, 4), raster table (T (14, k), ys, n)) trimmed to the kept
+    triangles, or None when ``prim`` repeats (clipped pieces: the NumPy path).  ``cull``:
+    the GL cull face when culling is enabled; ``offset``: (factor, r * units)."""
+    x0, y0, x1, y1 = rect
+    k, V, P, F, PL, E, BB, TT, YS, NR = _KERNELS["setup_triangles"](
+        np.ascontiguousarray(verts, np.int64), np.ascontiguousarray(prim, np.int64), fx, fy,
+        z, ccw_front, _CULL_CODES[cull], offset is not None,
+        0.0 if offset is None else float(offset[0]), 0.0 if offset is None else float(offset[1]),
+        x0, y0, x1, y1, top_is_high_y, one, half,
+    )  # fmt: skip
+    if k < 0:
+        return None
+    return (
+        k, V[:k], P[:k], F[:k], np.ascontiguousarray(PL[:k].T),
+        np.ascontiguousarray(E[:k].reshape(k, 3, 3).transpose(1, 2, 0)), BB[:k],
+        (np.ascontiguousarray(TT[:k].T), YS[:k], NR[:k]), PL[:k].reshape(k, 3, 3),
     )  # fmt: skip

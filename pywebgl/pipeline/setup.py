@@ -296,6 +296,34 @@ def _setup_small(
     return setup
 
 
+def _setup_compiled(prims, win, state, rect, depth_bits, top_is_high_y) -> PrimitiveSetup | None:
+    """``setup_triangles`` through ``compiled.setup_triangles``; None when some primitive
+    was clipped into pieces (their facing comes from the summed area: the NumPy path)."""
+    from pywebgl.pipeline import compiled
+
+    offset = None
+    if state.polygon_offset_fill:
+        factor, units = state.polygon_offset
+        offset = (float(factor), depth_unit(depth_bits) * float(units))
+    got = compiled.setup_triangles(
+        prims.verts, prims.prim, win.fx, win.fy, win.z, state.front_face == gl.CCW,
+        state.cull_face if state.cull_face_enabled else None, offset, rect, top_is_high_y,
+        ONE, HALF,
+    )  # fmt: skip
+    if got is None:
+        return None
+    k, verts, prim, front, planes, edges, bbox, raster, ptab = got
+    if k == 0:
+        return _empty(KIND_TRIANGLE, prims.draw_id)
+    setup = PrimitiveSetup(
+        KIND_TRIANGLE, verts, prim, front, planes, edges=edges, bbox=bbox, draw_id=prims.draw_id
+    )
+    d = setup.__dict__
+    d["_plane_table"] = ptab  # interpolate._plane_table
+    d["_raster"] = raster  # rasterize._raster_table
+    return setup
+
+
 def setup_triangles(
     prims: PrimitiveBatch,
     win: WindowVertices,
@@ -303,14 +331,21 @@ def setup_triangles(
     rect: tuple[int, int, int, int],
     depth_bits: int,
     top_is_high_y: bool = False,
+    compiled: bool = False,
 ) -> PrimitiveSetup:
     """Facing, culling, orientation, edge functions, bounding boxes and planes.
 
     ``top_is_high_y`` says which horizontal edges own the pixel centres on them (module
-    docstring; default: the low-y edge, like SwiftShader).
+    docstring; default: the low-y edge, like SwiftShader).  ``compiled``: unclipped
+    triangles are set up by the Numba kernel of pipeline/compiled.py (identical results;
+    the caller checked it is available).
     """
     if prims.verts.shape[0] == 0:
         return _empty(KIND_TRIANGLE, prims.draw_id)
+    if compiled:
+        got = _setup_compiled(prims, win, state, rect, depth_bits, top_is_high_y)
+        if got is not None:
+            return got
     if prims.verts.shape[0] <= SMALL_SETUP:
         small = _setup_small(prims, win, state, rect, depth_bits, top_is_high_y)
         if small is not None:

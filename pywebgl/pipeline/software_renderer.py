@@ -272,7 +272,9 @@ class SoftwareRenderer:
         elif prims.kind == KIND_LINE:
             setup = setup_lines(prims, win, rect)
         else:
-            setup = setup_triangles(prims, win, state, rect, target.depth_bits)
+            setup = setup_triangles(
+                prims, win, state, rect, target.depth_bits, compiled=self.compiled
+            )
         if trace:
             trace("setup", call.draw_id, setup)
         if setup.count == 0:

@@ -241,3 +241,77 @@ def test_write_rgba8_matches_encode_color():
         want = np.zeros(m, np.uint32)
         want[pix] = encode_color(col if s is None else col[s], "RGBA8").view(np.uint32)[:, 0]
         np.testing.assert_array_equal(words, want)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_setup_kernel_matches_numpy(seed):
+    """compiled.setup_triangles against setup.setup_triangles' NumPy paths (the Python-scalar
+    path for <= 4 triangles, the vectorised one above): every field, the plane table and the
+    rasterized coverage.  Random snapped triangles: degenerate ones, horizontal and vertical
+    edges, both windings, boxes crossing the clip rectangle, every cull mode, polygon offset,
+    both front faces and both fill-rule conventions."""
+    from pywebgl.pipeline import setup as S
+    from pywebgl.pipeline.batches import KIND_TRIANGLE, PrimitiveBatch, WindowVertices
+    from pywebgl.pipeline.interpolate import _plane_table
+    from pywebgl.pipeline.rasterize import rasterize
+
+    compiled.build()
+    rng = np.random.default_rng(seed)
+    for t in (1, 2, 3, 4, 5, 12, 40):
+        n = 3 * t
+        fx = rng.integers(-200, 1200, n)
+        fy = rng.integers(-200, 1000, n)
+        snap = rng.random(n) < 0.3  # shared coordinates: horizontal / vertical edges
+        fx[snap] = fx[0]
+        fy[rng.random(n) < 0.3] = fy[1]
+        if t > 2:
+            fx[3:6], fy[3:6] = fx[0:3], fy[0:3]  # a zero-area duplicate pair? (same winding)
+            fx[5] = fx[4]
+            fy[5] = fy[4]  # degenerate
+        z = rng.uniform(-0.1, 1.1, n)
+        win = WindowVertices(fx.astype(np.int64), fy.astype(np.int64), fx / 16.0, fy / 16.0,
+                             z, np.ones(n))  # fmt: skip
+        prims = PrimitiveBatch(KIND_TRIANGLE, np.arange(n).reshape(t, 3), np.arange(t))
+        rect = (int(rng.integers(0, 10)), int(rng.integers(0, 10)), 60, 50)
+        for _ in range(4):
+            st = FixedFunctionState(
+                viewport=(0, 0, 64, 48),
+                cull_face_enabled=bool(rng.random() < 0.5),
+                cull_face=int(rng.choice([gl.FRONT, gl.BACK, gl.FRONT_AND_BACK])),
+                front_face=int(rng.choice([gl.CCW, gl.CW])),
+                polygon_offset_fill=bool(rng.random() < 0.4),
+                polygon_offset=(float(rng.uniform(-2, 2)), float(rng.uniform(-3, 3))),
+            )
+            high = bool(rng.random() < 0.3)
+            bits = int(rng.choice([16, 24]))
+            a = S.setup_triangles(prims, win, st, rect, bits, high, compiled=False)
+            b = S.setup_triangles(prims, win, st, rect, bits, high, compiled=True)
+            for f in ("verts", "prim", "front", "planes", "edges", "bbox"):
+                x, y = getattr(a, f), getattr(b, f)
+                if x is None or y is None:  # nothing left to set up (both empty)
+                    assert x is None and y is None and a.count == b.count == 0
+                    continue
+                assert x.shape == y.shape, f
+                np.testing.assert_array_equal(x.view(np.uint8), y.view(np.uint8), err_msg=f)
+            np.testing.assert_array_equal(_plane_table(a), _plane_table(b))
+            ca = [(c.tri, c.px, c.py) for c in rasterize(a, rect)]
+            cb = [(c.tri, c.px, c.py) for c in rasterize(b, rect)]
+            for x, y in zip(ca, cb, strict=True):
+                for u, v in zip(x, y, strict=True):
+                    np.testing.assert_array_equal(u, v)
+
+
+def test_setup_kernel_leaves_clipped_pieces_to_numpy():
+    from pywebgl.pipeline.batches import KIND_TRIANGLE, PrimitiveBatch, WindowVertices
+    from pywebgl.pipeline.setup import setup_triangles
+
+    compiled.build()
+    fx = np.array([0, 160, 0, 160, 160, 0], np.int64)
+    fy = np.array([0, 0, 160, 0, 160, 160], np.int64)
+    win = WindowVertices(fx, fy, fx / 16.0, fy / 16.0, np.zeros(6), np.ones(6))
+    prims = PrimitiveBatch(KIND_TRIANGLE, np.arange(6).reshape(2, 3), np.array([0, 0]))
+    assert compiled.setup_triangles(prims.verts, prims.prim, fx, fy, win.z, True, None, None,
+                                    (0, 0, 16, 16), False, 16, 8) is None  # fmt: skip
+    st = FixedFunctionState(viewport=(0, 0, 16, 16))
+    s = setup_triangles(prims, win, st, (0, 0, 16, 16), 24, compiled=True)
+    assert s.count == 2  # set up by the NumPy path
