@@ -17,6 +17,7 @@ spent most of their time.  One loop per draw visits each fragment once.
 from __future__ import annotations
 
 import os
+from collections.abc import Iterator
 
 import numpy as np
 
@@ -307,6 +308,34 @@ def build() -> None:
             words[pix[j]] = word
 
     @njit(**opts)
+    def raster_spans(T, ys, n, t, r, t1, cum, chunk, tri, xs, yv):
+        """rasterize.rasterize's chunks for triangles t..t1-1 (one row group), resumable:
+        covered pixels from row ``r`` of triangle ``t`` on, in primitive order, rows
+        bottom-up, left to right (as the NumPy spans expand), ending a chunk after the row
+        whose running count ``cum`` (fragments of the group so far) reaches the next multiple
+        of ``chunk`` - NumPy's cut points - so chunks, and the quads built per chunk, are
+        the same.  Returns (pixels written, next t, next r, cum)."""
+        m = 0
+        thr = (cum // chunk + 1) * chunk
+        while t < t1:
+            while r < n[t]:
+                py = ys[t] + r
+                lo, hi = _span(T, t, py)
+                r += 1
+                if hi >= lo:
+                    for px in range(lo, hi + 1):
+                        tri[m] = t
+                        xs[m] = px
+                        yv[m] = py
+                        m += 1
+                    cum += hi - lo + 1
+                    if cum >= thr:
+                        return m, t, r, cum
+            t += 1
+            r = 0
+        return m, t, r, cum
+
+    @njit(**opts)
     def setup_triangles(verts, prim, fx, fy, fz, ccw_front, cull, has_offset, off_factor,
                         off_units, x0r, y0r, x1r, y1r, top_high, one, half):  # fmt: skip
         """setup.setup_triangles / _setup_small for unclipped triangles (no repeated
@@ -420,6 +449,7 @@ def build() -> None:
         return k, V, P, F, PL, E, BB, TT, YS, NR
 
     _KERNELS = {
+        "raster_spans": raster_spans,
         "setup_triangles": setup_triangles,
         "write_rgba8": write_rgba8,
         "resolve_triangles": resolve_triangles,
@@ -576,3 +606,28 @@ def setup_triangles(
         np.ascontiguousarray(E[:k].reshape(k, 3, 3).transpose(1, 2, 0)), BB[:k],
         (np.ascontiguousarray(TT[:k].T), YS[:k], NR[:k]), PL[:k].reshape(k, 3, 3),
     )  # fmt: skip
+
+
+def raster_triangles(
+    table: tuple[np.ndarray, np.ndarray, np.ndarray], groups: list[tuple[int, int]],
+    chunk: int, row_max: int,
+) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:  # fmt: skip
+    """(tri, px, py) chunks of a triangle span ``table`` (rasterize._raster_table), the same
+    chunks as rasterize.rasterize for its row ``groups`` (rasterize.row_groups); ``row_max``:
+    the widest row possible (the clip rectangle's width)."""
+    T, ys, n = table
+    T = np.ascontiguousarray(T, np.int64)
+    ys = np.ascontiguousarray(ys, np.int64)
+    n = np.ascontiguousarray(n, np.int64)
+    chunk = max(chunk, 1)
+    cap = chunk + max(row_max, 1)  # a chunk ends within the row that reaches the cut
+    kernel = _KERNELS["raster_spans"]
+    for t, t1 in groups:
+        r, cum = 0, 0
+        while t < t1:
+            tri = np.empty(cap, np.int64)
+            px = np.empty(cap, np.int64)
+            py = np.empty(cap, np.int64)
+            m, t, r, cum = kernel(T, ys, n, t, r, t1, cum, chunk, tri, px, py)
+            if m:
+                yield tri[:m], px[:m], py[:m]

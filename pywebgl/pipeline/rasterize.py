@@ -212,6 +212,24 @@ def _lines(setup: PrimitiveSetup, rect: tuple[int, int, int, int]) -> Coverage:
     return Coverage(cov.tri >> 1, cov.px, cov.py)
 
 
+def row_groups(
+    setup: PrimitiveSetup, rect: tuple[int, int, int, int]
+) -> tuple[list[tuple[int, int]], np.ndarray | None]:
+    """Primitives in groups of about ``_ROW_BATCH`` bounding-box rows, so memory stays
+    bounded for huge draws: ([(t0, t1), ...], the per-primitive row counts or None)."""
+    nrows = None
+    groups = [(0, setup.count)]
+    if setup.count * max(rect[3] - rect[1], 0) > _ROW_BATCH:  # else: bbox rows lie in rect
+        nrows = _row_counts(setup)
+        cum_rows = nrows.cumsum()
+        total_rows = int(cum_rows[-1])
+        if total_rows > _ROW_BATCH:
+            cuts = np.searchsorted(cum_rows, np.arange(_ROW_BATCH, total_rows, _ROW_BATCH)) + 1
+            b = np.unique(np.r_[0, cuts, setup.count])
+            groups = list(zip(b[:-1].tolist(), b[1:].tolist(), strict=False))
+    return groups, nrows
+
+
 def rasterize(
     setup: PrimitiveSetup, rect: tuple[int, int, int, int], chunk: int = DEFAULT_CHUNK
 ) -> Iterator[Coverage]:
@@ -223,17 +241,7 @@ def rasterize(
         for s in range(0, cov.count, chunk):
             yield Coverage(cov.tri[s : s + chunk], cov.px[s : s + chunk], cov.py[s : s + chunk])
         return
-    # primitives in groups of about _ROW_BATCH rows, so memory stays bounded for huge draws
-    nrows = None
-    groups = [(0, setup.count)]
-    if setup.count * max(rect[3] - rect[1], 0) > _ROW_BATCH:  # else: bbox rows lie in rect
-        nrows = _row_counts(setup)
-        cum_rows = nrows.cumsum()
-        total_rows = int(cum_rows[-1])
-    if nrows is not None and total_rows > _ROW_BATCH:
-        cuts = np.searchsorted(cum_rows, np.arange(_ROW_BATCH, total_rows, _ROW_BATCH)) + 1
-        b = np.unique(np.r_[0, cuts, setup.count])
-        groups = list(zip(b[:-1].tolist(), b[1:].tolist(), strict=False))
+    groups, nrows = row_groups(setup, rect)
     for t0, t1 in groups:
         tri, py, lo, hi = _spans(setup, t0, t1, nrows)
         counts = np.maximum(hi - lo + 1, 0)

@@ -78,7 +78,7 @@ from pywebgl.pipeline.interpolate import (
     single_primitive,
 )
 from pywebgl.pipeline.memory import tune_malloc
-from pywebgl.pipeline.rasterize import DEFAULT_CHUNK, _raster_table, rasterize
+from pywebgl.pipeline.rasterize import DEFAULT_CHUNK, _raster_table, rasterize, row_groups
 from pywebgl.pipeline.setup import (
     clip_rect,
     setup_lines,
@@ -820,7 +820,16 @@ class SoftwareRenderer:
         write_fragments(ctx.views, state, pix, zq, out.color, sel, self.compiled)
 
     def _draw_layers(self, ctx: _DrawContext) -> None:
-        for cov in rasterize(ctx.setup, ctx.rect, self.chunk):
+        setup = ctx.setup
+        if self.compiled and setup.kind == KIND_TRIANGLE:  # the same pixels, in order
+            x0, _, x1, _ = ctx.rect
+            for tri, px, py in compiled_kernels.raster_triangles(
+                _raster_table(setup), row_groups(setup, ctx.rect)[0], self.chunk, x1 - x0
+            ):
+                self.stats["fragments_rasterized"] += tri.shape[0]
+                self._shade_and_apply(ctx, tri, px, py, distinct=ctx.disjoint)
+            return
+        for cov in rasterize(setup, ctx.rect, self.chunk):
             self.stats["fragments_rasterized"] += cov.count
             self._shade_and_apply(ctx, cov.tri, cov.px, cov.py, distinct=ctx.disjoint)
 

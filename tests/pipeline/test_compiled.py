@@ -3,7 +3,8 @@ the same draws through ``SoftwareRenderer(compiled=True)`` and ``(compiled=False
 identical colour, depth and stencil bytes and the same fragment counts.
 
 * random triangle draws straight into the renderer: every resolve-first mode (each depth
-  func, depth writes on and off, no depth test), 16-bit (unorm keys) and 24-bit (float32
+  func, depth writes on and off, no depth test) and the layered path (blending, stencil,
+  discard; small chunks), 16-bit (unorm keys) and 24-bit (float32
   keys) depth buffers, perspective w, triangles crossing the near/far planes and the
   viewport, overlapping and disjoint primitives, both facings, gl_FragCoord, quads
   (derivatives, mipmapped textures), NaN and huge coordinates, NaN and infinite colours;
@@ -32,7 +33,7 @@ from test_deferred import run_stream  # noqa: E402
 
 from pywebgl.pipeline import compiled, gl  # noqa: E402
 from pywebgl.pipeline.software_renderer import SoftwareRenderer  # noqa: E402
-from pywebgl.renderer import FixedFunctionState  # noqa: E402
+from pywebgl.renderer import FixedFunctionState, StencilFace  # noqa: E402
 
 W, H = 64, 48
 FUNCS = [gl.NEVER, gl.LESS, gl.EQUAL, gl.LEQUAL, gl.GREATER, gl.NOTEQUAL, gl.GEQUAL, gl.ALWAYS]
@@ -73,8 +74,9 @@ def _random_draws(seed: int):
         col = rng.uniform(-0.2, 1.2, (3 * n, 4)).astype(np.float32)
         if rng.random() < 0.2:  # NaN and infinite colours: stored as 0 / clamped
             col[int(rng.integers(3 * n)), int(rng.integers(4))] = rng.choice([np.nan, np.inf, -np.inf])
-        kind = int(rng.integers(5))
-        exe = [PassThrough(), FrontFacingColor(), FragCoordColor(), DerivColor(), Textured()][kind]
+        kind = int(rng.integers(6))
+        exe = [PassThrough(), FrontFacingColor(), FragCoordColor(), DerivColor(), Textured(),
+               Discarding()][kind]  # fmt: skip
         textures = {"uTex": [_mipmapped_texture(rng)]} if kind == 4 else None
         depth_test = rng.random() < 0.85
         st = FixedFunctionState(
@@ -82,16 +84,26 @@ def _random_draws(seed: int):
             depth_test=depth_test,
             depth_func=FUNCS[int(rng.choice(8, p=[.02, .35, .05, .25, .13, .03, .12, .05]))],
             depth_mask=bool(rng.random() < 0.85),
-            cull_face=bool(rng.random() < 0.2),
+            cull_face_enabled=bool(rng.random() < 0.2),
+            # blending and stencil: the layered path (compiled rasterizer chunks)
+            blend=bool(rng.random() < 0.25),
+            blend_func=(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE),
+            stencil_test=bool(rng.random() < 0.15),
+            stencil_front=StencilFace(func=gl.EQUAL, zpass=gl.INCR),
+            stencil_back=StencilFace(func=gl.EQUAL, zpass=gl.INCR),
         )
         mode = gl.TRIANGLES if rng.random() < 0.7 else gl.TRIANGLE_STRIP
         draws.append((exe, mode, pos, col, st, textures))
     return draws
 
 
-def _render(draws, depth_bits: int, compiled_on: bool, defer: bool):
+class Discarding(PassThrough):
+    may_discard = True  # "if (vColor.a < 0.5) discard;" (fakes.PassThrough.run_fragment)
+
+
+def _render(draws, depth_bits: int, compiled_on: bool, defer: bool, chunk: int = 16384):
     t = target(W, H, depth_bits=depth_bits, clear=(0.1, 0.2, 0.3, 0.4), depth=0.7)
-    r = SoftwareRenderer(defer=defer, compiled=compiled_on)
+    r = SoftwareRenderer(defer=defer, compiled=compiled_on, chunk=chunk)
     for exe, mode, pos, col, st, textures in draws:
         r.draw(draw_call(exe, mode, pos, col, tgt=t, state=st, textures=textures))
     r.flush()
@@ -107,7 +119,23 @@ def test_random_draws_match_numpy(seed, depth_bits, defer):
     b, sb = _render(draws, depth_bits, False, defer)
     np.testing.assert_array_equal(a.color, b.color)
     np.testing.assert_array_equal(a.depth.view(np.uint32), b.depth.view(np.uint32))
+    np.testing.assert_array_equal(a.stencil, b.stencil)
     assert sa == sb
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_small_chunks_match_numpy(seed):
+    """Chunks of a few rows: the compiled rasterizer's resumable spans cut where NumPy's
+    chunks end (so the quads per chunk and the shaded-lane counts agree too), and the
+    layered path's cross-chunk order."""
+    draws = _random_draws(100 + seed)
+    for chunk in (70, 333):
+        a, sa = _render(draws, 24, True, True, chunk=chunk)
+        b, sb = _render(draws, 24, False, True, chunk=chunk)
+        np.testing.assert_array_equal(a.color, b.color)
+        np.testing.assert_array_equal(a.depth, b.depth)
+        np.testing.assert_array_equal(a.stencil, b.stencil)
+        assert sa == sb
 
 
 def test_compiled_path_is_taken():
@@ -176,6 +204,24 @@ def test_same_geometry_twice_ties_with_the_buffer(depth_bits, defer):
             assert green == 0.0
         elif func in (gl.LEQUAL, gl.EQUAL):
             assert green > 0.3  # (GREATER/GEQUAL also pass where a triangle lies behind)
+
+
+def test_row_groups_of_a_huge_blended_draw():
+    """3000 thin, tall blended triangles: more than rasterize._ROW_BATCH bounding-box rows,
+    so the rasterizer works in row groups (the compiled chunks must restart with them)."""
+    rng = np.random.default_rng(8)
+    n = 3000
+    x = np.repeat(rng.uniform(-1.0, 0.95, n), 3) + np.tile([0.0, 0.05, 0.02], n)
+    y = np.tile([-0.9, -0.9, 0.95], n)
+    pos = np.stack([x, y, rng.uniform(-0.5, 0.5, 3 * n), np.ones(3 * n)], axis=1)
+    col = rng.uniform(0, 1, (3 * n, 4)).astype(np.float32)
+    st = FixedFunctionState(viewport=(0, 0, W, H), blend=True,
+                            blend_func=(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE))  # fmt: skip
+    draws = [(PassThrough(), gl.TRIANGLES, pos, col, st, None)]
+    a, sa = _render(draws, 24, True, False, chunk=5000)
+    b, sb = _render(draws, 24, False, False, chunk=5000)
+    np.testing.assert_array_equal(a.color, b.color)
+    assert sa == sb and sa["fragments_rasterized"] > 50000
 
 
 @pytest.mark.parametrize("seed", [0, 3, 5, 9])
