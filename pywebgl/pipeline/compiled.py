@@ -254,6 +254,64 @@ def build() -> None:
         return tri, zq, xs, yv
 
     @njit(**opts)
+    def winner_quads(sc, height, width, x0, y0, x1, y1, prim_bits, flip, top, with_z):
+        """SoftwareRenderer._resolved_quads from the per-pixel winner image ``sc`` (flat,
+        KEY_MAX where empty): for every 2x2 block (x0, y0 even; x1, y1 odd, inclusive) one
+        quad per distinct winning primitive, its lanes (x, y), (x+1, y), (x, y+1),
+        (x+1, y+1) covered where that primitive won; keys decoded as ``collect_winners``;
+        pixels past the framebuffer count as empty.  The block region of ``sc`` is reset.
+        Quads come block by block (NumPy orders them by primitive: lanes are shaded
+        independently and covered lanes are distinct pixels, so the order changes no
+        result).  Returns lane arrays (tri, px, py, covered, zq) of 4 * quads."""
+        mask = (np.int64(1) << prim_bits) - 1
+        kmax = np.int64(9223372036854775807)
+        nb = ((x1 - x0 + 1) >> 1) * ((y1 - y0 + 1) >> 1)
+        cap = 16 * nb
+        tri = np.empty(cap, np.int64)
+        xs = np.empty(cap, np.int64)
+        yv = np.empty(cap, np.int64)
+        cov = np.empty(cap, np.bool_)
+        zq = np.empty(cap if with_z else 0, np.int64)
+        keys = np.empty(4, np.int64)
+        ts = np.empty(4, np.int64)
+        m = 0
+        for by in range(y0, y1 + 1, 2):
+            for bx in range(x0, x1 + 1, 2):
+                any_ = False
+                for j in range(4):
+                    x = bx + (j & 1)
+                    y = by + (j >> 1)
+                    k = kmax
+                    if x < width and y < height:
+                        p = y * width + x
+                        k = sc[p]
+                        sc[p] = kmax
+                    keys[j] = k
+                    if k == kmax:
+                        ts[j] = -1
+                    else:
+                        low = k & mask
+                        ts[j] = low if top < 0 else top - low
+                        any_ = True
+                if not any_:
+                    continue
+                for j in range(4):
+                    t = ts[j]
+                    if t < 0 or (j > 0 and ts[0] == t) or (j > 1 and ts[1] == t) or (
+                            j > 2 and ts[2] == t):  # fmt: skip
+                        continue
+                    for lane in range(4):
+                        tri[m] = t
+                        xs[m] = bx + (lane & 1)
+                        yv[m] = by + (lane >> 1)
+                        cov[m] = ts[lane] == t
+                        if with_z:
+                            z = keys[lane] >> prim_bits
+                            zq[m] = flip - z if flip >= 0 else z
+                        m += 1
+        return tri[:m], xs[:m], yv[:m], cov[:m], zq[:m] if with_z else zq
+
+    @njit(**opts)
     def interpolate_triangles(tri, px, py, pt, iw, v0, d, need_z, need_fc, front_src,
                               z, fc, vary, front):  # fmt: skip
         """interpolate.build_fragments for triangle lanes (ES 2.0.25 eq. 3.8), the same
@@ -449,6 +507,7 @@ def build() -> None:
         return k, V, P, F, PL, E, BB, TT, YS, NR
 
     _KERNELS = {
+        "winner_quads": winner_quads,
         "raster_spans": raster_spans,
         "setup_triangles": setup_triangles,
         "write_rgba8": write_rgba8,
@@ -631,3 +690,18 @@ def raster_triangles(
             m, t, r, cum = kernel(T, ys, n, t, r, t1, cum, chunk, tri, px, py)
             if m:
                 yield tri[:m], px[:m], py[:m]
+
+
+def winner_quads(
+    sc2: np.ndarray, box: tuple[int, int, int, int], prim_bits: int, flip: int | None,
+    top: int | None, with_z: bool,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:  # fmt: skip
+    """Quad lanes (tri, px, py, covered, zq or None) of the winners in ``box`` = (xlo, ylo,
+    xhi, yhi) of the (height, width) winner image ``sc2``; see the kernel."""
+    height, width = sc2.shape
+    xlo, ylo, xhi, yhi = box
+    tri, px, py, cov, zq = _KERNELS["winner_quads"](
+        sc2.reshape(-1), height, width, xlo & ~1, ylo & ~1, xhi | 1, yhi | 1, prim_bits,
+        -1 if flip is None else flip, -1 if top is None else top, with_z,
+    )  # fmt: skip
+    return tri, px, py, cov, zq if with_z else None

@@ -688,6 +688,9 @@ class SoftwareRenderer:
         """2x2 quads straight from the per-pixel winner image: one quad per (block, winning
         primitive) — no sort.  Lanes of a quad that another primitive won are helper lanes
         (values are evaluated analytically, so they equal any other construction's)."""
+        if self.compiled:
+            self._resolved_quads_compiled(ctx, mode, sc2, (xlo, ylo, xhi, yhi))
+            return
         height, width = sc2.shape
         top = (1 << _PRIM_BITS) - 1
         x0, y0 = xlo & ~1, ylo & ~1
@@ -779,6 +782,21 @@ class SoftwareRenderer:
                 cov4[4 * s : 4 * e],
                 None if zq4 is None else zq4[4 * s : 4 * e],
             )
+
+    def _resolved_quads_compiled(self, ctx: _DrawContext, mode: str, sc2: np.ndarray,
+                                 box: tuple) -> None:  # fmt: skip
+        """``_resolved_quads`` through compiled.winner_quads (the same quads, block order)."""
+        top = (1 << _PRIM_BITS) - 1
+        with_z = mode not in ("last", "last_passing")
+        flip = depth_key_max(ctx.views.target.depth_bits) if mode in ("greater", "gequal") else None
+        tri4, px4, py4, cov4, zq4 = compiled_kernels.winner_quads(
+            sc2, box, _PRIM_BITS, flip, None if mode in ("less", "greater") else top, with_z
+        )
+        step = 4 * max(self.chunk >> 2, 1)
+        for s in range(0, tri4.shape[0], step):
+            e = s + step
+            self._shade_resolved(ctx, tri4[s:e], px4[s:e], py4[s:e], cov4[s:e],
+                                 None if zq4 is None else zq4[s:e])  # fmt: skip
 
     def _shade_resolved(self, ctx: _DrawContext, tri, px, py, covered, zq, pix=None) -> None:
         """Shade resolved winners (every covered lane passes every test) and write them.
