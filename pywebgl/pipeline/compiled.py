@@ -1,17 +1,21 @@
-"""Optional compiled kernels (Numba) for the resolve-first hot loop: rasterize -> depth key ->
-early depth test -> per-pixel minimum, and the winner scan after it.
+"""Optional compiled kernels (Numba) for the fixed-function hot loops: triangle setup, the
+resolve-first loop (rasterize -> depth key -> early depth -> per-pixel minimum, or direct
+emission for disjoint primitives), the winners and their 2x2 quads, the layered path's
+rasterizer chunks, triangle interpolation and the RGBA8 colour store.
 
-The NumPy stages stay the definition and the oracle: every kernel here evaluates the same
-integer and IEEE operations in the same order as its NumPy counterpart (named in each
-docstring), so results are bit-identical, and ``tests/pipeline/test_compiled.py`` checks
-that on random draws.  Without Numba (``pip install 'pywebgl[fast]'`` brings it), or with
-``PYWEBGL_COMPILED=0`` in the environment, ``available()`` is False and the renderer takes
-the NumPy path.  Kernels compile on first use and are cached on disk (``cache=True``).
+This module holds the switch (``available``, ``build``) and thin wrappers that prepare
+arguments; the kernels themselves are in ``kernels.py``, imported only by ``build()`` so that
+Numba stays an optional dependency (``pip install 'pywebgl[fast]'``).  Without Numba, or with
+``PYWEBGL_COMPILED=0`` in the environment, ``available()`` is False and the renderer takes the
+NumPy path.  The NumPy stages stay the definition and the oracle: every kernel evaluates the
+same integer and IEEE operations in the same order as the NumPy code it replaces (named in its
+docstring), so results are bit-identical; ``tests/pipeline/test_compiled.py`` checks that.
+Kernels compile on first use and are cached on disk (pipeline/README.md, "The compiled
+path").
 
-Why a compiled path: a resolve-first draw costs ~10 NumPy passes per fragment (spans,
-expansion, z plane, clamp, quantise, key, scatter-minimum, scan); a scene of a few small
-draws pays that plus NumPy's fixed cost per call, which is where the small lesson scenes
-spent most of their time.  One loop per draw visits each fragment once.
+Why: a resolve-first draw cost ~10 NumPy passes per fragment (spans, expansion, z plane,
+clamp, quantise, key, scatter-minimum, scan) and a small draw ~60 NumPy calls of setup; the
+small lesson scenes spent most of their time there.  A compiled loop visits each fragment once.
 """
 
 from __future__ import annotations
@@ -29,8 +33,6 @@ _STATE = {"tried": False, "ok": False}
 # depth test codes of ``resolve_triangles`` (0: none)
 TEST_CODES = {"less": 1, "lequal": 2, "greater": 3, "gequal": 4}
 
-_INT64_MIN = np.iinfo(np.int64).min
-KEY_MAX = np.iinfo(np.int64).max
 
 
 def available() -> bool:
@@ -46,17 +48,6 @@ def available() -> bool:
             except Exception:  # no Numba, or a Numba that cannot compile here: NumPy path
                 _STATE["ok"] = False
     return _STATE["ok"]
-
-
-def set_enabled(flag: bool) -> None:
-    """Switch the compiled path on or off for this process (tests and benchmarks)."""
-    if flag:
-        _STATE["tried"] = False
-        os.environ.pop("PYWEBGL_COMPILED", None)
-        available()
-    else:
-        _STATE["tried"] = True
-        _STATE["ok"] = False
 
 
 def build() -> None:

@@ -57,6 +57,9 @@ Steps of ``TextureSampler.sample`` (one NumPy pass per step, never a loop over l
    the same pass: one ``np.take`` per filter tap, converted to float32 / 255 only for the
    fetched texels.  Lanes are split into at most two groups (magnified / minified) and only
    when the two filters differ; ``*_MIPMAP_LINEAR`` runs a second pass for the upper level.
+   With ``compiled`` (Numba, ``compiled_sampler.py``), steps 5-6 of 2D textures and the
+   ``*_MIPMAP_LINEAR`` blend run as one loop over the lanes instead, with bit-identical
+   results (the NumPy code here stays the definition); cube maps always take NumPy.
 
 NaN or infinite coordinates never raise: the clamps use ``fmin``/``fmax``, which map NaN to the
 bound, so such lanes read an edge texel.
@@ -65,9 +68,11 @@ bound, so such lanes read an edge texel.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 import numpy as np
 
+from pywebgl.pipeline import compiled as compiled_kernels
 from pywebgl.pipeline.gl import (  # the pipeline's enum table (it never imports the API layer)
     CLAMP_TO_EDGE,
     LINEAR,
@@ -80,6 +85,9 @@ from pywebgl.pipeline.gl import (  # the pipeline's enum table (it never imports
     TEXTURE_CUBE_MAP,
 )
 from pywebgl.renderer import TextureSnapshot
+
+if TYPE_CHECKING:
+    from pywebgl.pipeline.compiled_sampler import Filter2D
 
 __all__ = [
     "LOD_MODEL",
@@ -175,9 +183,12 @@ def _valid_levels(snapshot: TextureSnapshot, faces: int) -> int:
 
 
 class TextureSampler:
-    """``Sampler`` over one texture unit binding (see the module docstring for the rules)."""
+    """``Sampler`` over one texture unit binding (see the module docstring for the rules).
 
-    def __init__(self, snapshot: TextureSnapshot) -> None:
+    ``compiled``: filter 2D textures with the Numba kernels of ``compiled_sampler.py``
+    (bit-identical; None: when ``pywebgl.pipeline.compiled.available()``, False: NumPy)."""
+
+    def __init__(self, snapshot: TextureSnapshot, compiled: bool | None = None) -> None:
         self.snapshot = snapshot
         self.cube = snapshot.target == TEXTURE_CUBE_MAP
         self.faces = 6 if self.cube else 1
@@ -203,6 +214,24 @@ class TextureSampler:
         self.min_linear = self.min_filter in (LINEAR, LINEAR_MIPMAP_NEAREST, LINEAR_MIPMAP_LINEAR)
         self.mag_linear = self.mag_filter == LINEAR
         self._tex: _Texels | None = None  # built on first use (a draw may never sample it)
+        if compiled is None:
+            compiled = compiled_kernels.available()
+        elif compiled and not self.cube:  # asked for explicitly: ImportError without Numba
+            from pywebgl.pipeline.compiled_sampler import build
+
+            build()
+        # the compiled filter covers 2D textures (cube maps: NumPy); built on first use
+        self.compiled = bool(compiled) and not self.cube
+        self._fast: Filter2D | None = None
+
+    @property
+    def fast(self) -> Filter2D:
+        """The ``compiled_sampler.Filter2D`` of this texture (``compiled`` 2D samplers)."""
+        if self._fast is None:
+            from pywebgl.pipeline.compiled_sampler import Filter2D
+
+            self._fast = Filter2D(self.texels, self.wrap_s, self.wrap_t)
+        return self._fast
 
     @property
     def texels(self) -> _Texels:
@@ -356,6 +385,8 @@ class TextureSampler:
             level = d.astype(np.int32)
             if minify is not None:
                 level[~minify] = 0
+            if self.compiled and face is None:  # per-quad levels as they are
+                return self.fast.filter(_uniform_level(level), linear, s, t, 2 if quads else 0)
             return self._filter(_uniform_level(level, lanes), linear, s, t, face)
         lc = np.fmax(lam, F32(0.0))
         np.fmin(lc, F32(q), out=lc)
@@ -366,6 +397,8 @@ class TextureSampler:
             level_a[~minify] = 0
             frac[~minify] = 0
         level_b = np.minimum(level_a + 1, q)
+        if self.compiled and face is None:  # both levels and the blend in one pass
+            return self.fast.blend(level_a, level_b, frac, linear, s, t, 2 if quads else 0)
         out = self._filter(_uniform_level(level_a, lanes), linear, s, t, face)
         blend = frac > 0
         if not blend.any():
@@ -429,6 +462,8 @@ class TextureSampler:
     ) -> np.ndarray:
         """Filter lanes at one level each (an int for all lanes, or an int32 array per lane):
         (m, 4) float32 RGBA in [0, 1]."""
+        if self.compiled and face is None:
+            return self.fast.filter(level, linear, s, t)
         tx = self.texels
         if linear and face is not None and SEAMLESS_CUBE:
             return self._filter_cube_linear(level, s, t, face)
@@ -825,10 +860,12 @@ def _cube_face(
 
 def make_samplers(
     textures: Mapping[str, list[TextureSnapshot | None]],
+    compiled: bool | None = None,
 ) -> dict[str, list[TextureSampler | BlackSampler]]:
-    """``DrawCall.textures`` -> the ``samplers`` mapping the kernels take (None -> black)."""
+    """``DrawCall.textures`` -> the ``samplers`` mapping the kernels take (None -> black);
+    ``compiled`` as for ``TextureSampler``."""
     black = BlackSampler()
     return {
-        name: [black if snap is None else TextureSampler(snap) for snap in snaps]
+        name: [black if snap is None else TextureSampler(snap, compiled) for snap in snaps]
         for name, snaps in textures.items()
     }

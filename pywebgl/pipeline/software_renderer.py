@@ -106,11 +106,11 @@ _PRIM_BITS = 33  # low key bits: index into the draw's set-up primitives (30 bit
 # float32 depth keys of [0, 1] are < 2**30, framebuffer.quantize_depth)
 
 
-def default_sampler_factory(snapshot: TextureSnapshot) -> Sampler:
-    """``pywebgl.pipeline.sampler.TextureSampler`` (imported lazily)."""
+def default_sampler_factory(snapshot: TextureSnapshot, compiled: bool | None = None) -> Sampler:
+    """``pywebgl.pipeline.sampler.TextureSampler`` (imported lazily); ``compiled`` as its."""
     from pywebgl.pipeline.sampler import TextureSampler
 
-    return TextureSampler(snapshot)
+    return TextureSampler(snapshot, compiled=compiled)
 
 
 def _split_sorted(pix: np.ndarray, width: int) -> tuple[np.ndarray, np.ndarray]:
@@ -328,14 +328,19 @@ class SoftwareRenderer:
             live = self.sampler_factory is default_sampler_factory
             key = _identity_key(snap) if live else None
             if key is None:
-                return self.sampler_factory(snap)
+                return self._new_sampler(snap)
         cache = self._sampler_cache
         sampler = cache.get(key)
         if sampler is None:
             if len(cache) >= 64:
                 cache.clear()
-            sampler = cache[key] = self.sampler_factory(snap)
+            sampler = cache[key] = self._new_sampler(snap)
         return sampler
+
+    def _new_sampler(self, snap: TextureSnapshot) -> Sampler:
+        if self.sampler_factory is default_sampler_factory:  # the renderer's compiled flag
+            return default_sampler_factory(snap, compiled=self.compiled)
+        return self.sampler_factory(snap)
 
     def _resolve_mode(self, call: DrawCall, views: TargetViews) -> str | None:
         """How the resolve-first path orders fragments, or None for the layered path."""
