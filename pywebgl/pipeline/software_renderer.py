@@ -135,6 +135,14 @@ def _take_rows(a: np.ndarray, sel: np.ndarray) -> np.ndarray:
     return a.take(sel, axis=0)
 
 
+def _balanced_step(m: int, chunk: int) -> int:
+    """Chunk length for ``m`` independent lanes: the nearest whole number of chunks of about
+    ``chunk`` lanes, of equal length (a small tail chunk costs a whole round of per-call
+    overhead; lanes are shaded independently, so the split changes no result)."""
+    parts = max(1, round(m / chunk))
+    return max(-(-m // parts), 1)
+
+
 def _by_primitive(tri: np.ndarray, *lanes: np.ndarray) -> tuple[np.ndarray, ...]:
     """Resolved winners (distinct pixels, independent lanes) regrouped by primitive, stable,
     when they alternate between primitives (pixel order over a mesh): shading chunks then
@@ -473,7 +481,7 @@ class SoftwareRenderer:
 
     def _shade_winners(self, ctx: _DrawContext, tri, px, py, zq, pix) -> None:
         """``_shade_resolved`` over resolved winners without quads, in chunks of lanes."""
-        step = self.chunk
+        step = _balanced_step(tri.shape[0], self.chunk)
         for s in range(0, tri.shape[0], step):
             e = s + step
             self._shade_resolved(
@@ -797,7 +805,7 @@ class SoftwareRenderer:
         tri4, px4, py4, cov4, zq4 = compiled_kernels.winner_quads(
             sc2, box, _PRIM_BITS, flip, None if mode in ("less", "greater") else top, with_z
         )
-        step = 4 * max(self.chunk >> 2, 1)
+        step = 4 * _balanced_step(tri4.shape[0] >> 2, max(self.chunk >> 2, 1))
         for s in range(0, tri4.shape[0], step):
             e = s + step
             self._shade_resolved(ctx, tri4[s:e], px4[s:e], py4[s:e], cov4[s:e],

@@ -64,6 +64,14 @@ def fetch_attribute(
             raw = np.ndarray(
                 (n, size), dtype=dtype, buffer=data, offset=start, strides=(stride, nbytes)
             )
+    elif vertex_ids is not None and n > 0:  # rows of a strided view of the whole buffer
+        start = int(source.offset)
+        rows = (data.nbytes - start - size * nbytes) // stride + 1 if start >= 0 else 0
+        if rows > 0 and 0 <= int(vertex_ids.min()) and int(vertex_ids.max()) < rows:
+            view = np.ndarray(
+                (rows, size), dtype=dtype, buffer=data, offset=start, strides=(stride, nbytes)
+            )
+            raw = view.take(vertex_ids, axis=0)
     if raw is None:
         ids = np.arange(first, first + n, dtype=np.int64) if vertex_ids is None else vertex_ids
         offs = (int(source.offset) + ids * stride)[:, None] + np.arange(size * nbytes)

@@ -148,3 +148,32 @@ def test_assembly(mode, n, expect):
 def test_attr_helper_roundtrip():
     a = attr(np.array([[1, 2], [3, 4]], np.float32))
     assert fetch_attribute(a, None, 0, 2)[:, :2].tolist() == [[1, 2], [3, 4]]
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_indexed_fetch_equals_one_vertex_at_a_time(seed):
+    """Indexed fetch (rows of a strided view of the buffer, or the byte gather when an index
+    runs past the end) against fetching each vertex alone, for every type, normalization,
+    size, odd strides and unaligned offsets."""
+    rng = np.random.default_rng(seed)
+    for gltype, nbytes in ((gl.BYTE, 1), (gl.UNSIGNED_BYTE, 1), (gl.SHORT, 2),
+                           (gl.UNSIGNED_SHORT, 2), (gl.FLOAT, 4)):  # fmt: skip
+        size = int(rng.integers(1, 5))
+        stride = int(rng.choice([0, size * nbytes + int(rng.integers(0, 7))]))
+        offset = int(rng.integers(0, 9))
+        data = rng.integers(0, 256, 300, dtype=np.uint8)
+        if gltype == gl.FLOAT:  # finite floats only (NaN payloads compare unequal)
+            data[3::4] &= 0x3F
+        src = AttributeSource(enabled=True, constant=np.zeros(4, np.float32), data=data,
+                              size=size, type=gltype, normalized=bool(rng.random() < 0.5),
+                              stride=stride, offset=offset)  # fmt: skip
+        step = stride or size * nbytes
+        rows = (data.nbytes - offset - size * nbytes) // step + 1
+        for top in (rows, rows + 3):  # all inside; some past the end (read as zero bytes)
+            ids = np.unique(rng.integers(0, top, 12)).astype(np.int64)
+            got = fetch_attribute(src, ids, 0, ids.shape[0])
+            for k, i in enumerate(ids.tolist()):
+                one = fetch_attribute(src, np.array([i], np.int64), 0, 1)
+                if i < rows:
+                    one = fetch_attribute(src, None, i, 1)  # the contiguous path
+                np.testing.assert_array_equal(got[k], one[0])
