@@ -380,6 +380,17 @@ def _row(text: str) -> None:
     print(text.rstrip())
 
 
+def pipeline_line() -> str:
+    """Whether the software renderer runs its compiled (Numba) kernels."""
+    from pywebgl.pipeline import compiled
+
+    if compiled.available():
+        import numba
+
+        return f"compiled kernels (Numba {numba.__version__}); PYWEBGL_COMPILED=0 for NumPy only"
+    return "NumPy only (no Numba, or PYWEBGL_COMPILED=0)"
+
+
 def print_report(args: argparse.Namespace, ours: list[SceneResult],
                  mesa: list[dict[str, Any]]) -> None:  # fmt: skip
     rounds = f" x {args.rounds} rounds (pooled)" if args.rounds > 1 else ""
@@ -387,6 +398,7 @@ def print_report(args: argparse.Namespace, ours: list[SceneResult],
           f"{args.warmup} warm-up, each frame = one animation frame + full readPixels")  # fmt: skip
     print(f"assets: {args.assets or 'built-in (generated)'}")
     print(machine_line())
+    print(f"pywebgl pipeline: {pipeline_line()}")
     drivers: dict[str, dict[str, SceneResult]] = {}
     for doc in mesa:
         if doc.get("skipped"):
