@@ -49,9 +49,15 @@ def test_fake_lesson_in_all_modes_input_and_errors(env):
         assert page.input_value("#alpha") == "0.5"
         assert page.input_value("#texture") == "b"
         assert "keyCode 37" in page.inner_text("#pv-keys")
-        # hold "faster" (keyCode 39): the bar grows
+        # hold "faster" (keyCode 39): the bar grows.  Frames shown may predate the key's
+        # arrival at the lesson, so wait for the bar itself before releasing the key (the
+        # bar stops growing on key-up; its length is angle % 32).
         page.keyboard.down("ArrowRight")
-        wait_frames(page, 3)
+        page.wait_for_function(
+            "() => { const c = document.getElementById('pv-soft').getContext('2d');"
+            " return c.getImageData(0, 15, 1, 1).data[0] === 255; }",
+            timeout=10000,
+        )
         page.keyboard.up("ArrowRight")
         soft = grab(page, "pv-soft")
         assert soft[15, :, 0].max() == 255
