@@ -44,10 +44,20 @@ def available() -> bool:
         else:
             try:
                 build()
+                _smoke_test()
                 _STATE["ok"] = True
             except Exception:  # no Numba, or a Numba that cannot compile here: NumPy path
                 _STATE["ok"] = False
     return _STATE["ok"]
+
+
+def _smoke_test() -> None:
+    """Run one small kernel, so that a Numba that imports but cannot compile or run on this
+    machine sends the renderer down the NumPy path here rather than failing in a draw."""
+    words = np.zeros(2, np.uint32)
+    write_rgba8(words, np.array([1], np.int64), np.ones((1, 4), np.float32), None)
+    if words[1] != 0xFFFFFFFF:
+        raise RuntimeError("compiled kernels give wrong results")
 
 
 def build() -> None:

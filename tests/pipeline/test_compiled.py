@@ -361,3 +361,16 @@ def test_setup_kernel_leaves_clipped_pieces_to_numpy():
     st = FixedFunctionState(viewport=(0, 0, 16, 16))
     s = setup_triangles(prims, win, st, (0, 0, 16, 16), 24, compiled=True)
     assert s.count == 2  # set up by the NumPy path
+
+
+def test_a_numba_that_cannot_run_means_numpy(monkeypatch):
+    """available() runs one kernel: a Numba that imports but fails to compile or run sends
+    the renderer down the NumPy path instead of failing in a draw."""
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("LLVM could not compile")
+
+    monkeypatch.setattr(compiled, "write_rgba8", broken)
+    monkeypatch.setitem(compiled._STATE, "tried", False)
+    assert compiled.available() is False
+    assert SoftwareRenderer().compiled is False
