@@ -255,6 +255,7 @@ def test_lesson_frames_match_numpy(lesson):
 
 
 def test_disabled_by_environment(monkeypatch):
+    monkeypatch.setitem(compiled._STATE, "ok", compiled._STATE["ok"])  # restored afterwards
     monkeypatch.setenv("PYWEBGL_COMPILED", "0")
     monkeypatch.setitem(compiled._STATE, "tried", False)
     assert compiled.available() is False
@@ -371,6 +372,12 @@ def test_a_numba_that_cannot_run_means_numpy(monkeypatch):
         raise RuntimeError("LLVM could not compile")
 
     monkeypatch.setattr(compiled, "write_rgba8", broken)
+    monkeypatch.setitem(compiled._STATE, "ok", compiled._STATE["ok"])  # restored afterwards
     monkeypatch.setitem(compiled._STATE, "tried", False)
     assert compiled.available() is False
     assert SoftwareRenderer().compiled is False
+
+
+def test_state_restored_for_the_rest_of_the_suite():
+    """(The two tests above leave available() as they found it.)"""
+    assert compiled.available() is True
