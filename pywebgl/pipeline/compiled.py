@@ -83,6 +83,21 @@ def build() -> None:
 _NO_DEPTH = np.zeros(1, np.float32)
 
 
+def _table_args(table: tuple[np.ndarray, np.ndarray, np.ndarray]) -> tuple:
+    """A span table (rasterize._raster_table) as the kernels take it."""
+    return tuple(np.ascontiguousarray(a, np.int64) for a in table)
+
+
+def _depth_args(depth: np.ndarray | None, test: int, depth_bits: int) -> tuple:
+    """(depth, its int32 view, test, float keys?, float32 and float64 unorm maximum) for the
+    z-keying kernels."""
+    fkeys = depth_is_float(depth_bits)
+    maxv = 0 if fkeys or not depth_bits else (1 << depth_bits) - 1
+    if depth is None or test <= 0:
+        depth = _NO_DEPTH
+    return depth, depth.view(np.int32), test, fkeys, np.float32(maxv), float(maxv)
+
+
 def resolve_triangles(
     table: tuple[np.ndarray, np.ndarray, np.ndarray],
     zplanes: np.ndarray,
@@ -104,18 +119,11 @@ def resolve_triangles(
     ``zplanes``: (t, 3) float64 window-z planes (c0, cx, cy); ``depth``: the flat float32
     depth buffer when ``test`` > 0; ``depth_bits``: the target's (framebuffer.py "depth
     storage": 24 is float32 keys)."""
-    T, ys, n = table
-    fkeys = depth_is_float(depth_bits)
-    maxv = 0 if fkeys or not depth_bits else (1 << depth_bits) - 1
-    if depth is None or test <= 0:
-        depth = _NO_DEPTH
     touched = np.empty(room, np.int64)
     total, m = _KERNELS["resolve_triangles"](
-        np.ascontiguousarray(T, np.int64), np.ascontiguousarray(ys, np.int64),
-        np.ascontiguousarray(n, np.int64), np.ascontiguousarray(zplanes, np.float64), width,
-        scratch, depth, depth.view(np.int32), test, fkeys, np.float32(maxv), float(maxv),
-        -1 if flip is None else flip, -1 if top is None else top, prim_bits,
-        1 if with_z else 0, disjoint, touched,
+        *_table_args(table), np.ascontiguousarray(zplanes, np.float64), width, scratch,
+        *_depth_args(depth, test, depth_bits), -1 if flip is None else flip,
+        -1 if top is None else top, prim_bits, 1 if with_z else 0, disjoint, touched,
     )  # fmt: skip
     return int(total), touched[:m]
 
@@ -131,16 +139,9 @@ def emit_triangles(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray, np.ndarray, int]:
     """(pix, tri, zq or None, px, py, covered) of disjoint triangles; see the kernel and
     ``resolve_triangles`` for the arguments."""
-    T, ys, n = table
-    fkeys = depth_is_float(depth_bits)
-    maxv = 0 if fkeys or not depth_bits else (1 << depth_bits) - 1
-    if depth is None or test <= 0:
-        depth = _NO_DEPTH
     pix, tri, zq, px, py, total = _KERNELS["emit_triangles"](
-        np.ascontiguousarray(T, np.int64), np.ascontiguousarray(ys, np.int64),
-        np.ascontiguousarray(n, np.int64), np.ascontiguousarray(zplanes, np.float64), width,
-        depth, depth.view(np.int32), test, fkeys, np.float32(maxv), float(maxv),
-        1 if with_z else 0,
+        *_table_args(table), np.ascontiguousarray(zplanes, np.float64), width,
+        *_depth_args(depth, test, depth_bits), 1 if with_z else 0,
     )  # fmt: skip
     return pix, tri, zq if with_z else None, px, py, int(total)
 
@@ -236,10 +237,7 @@ def raster_triangles(
     """(tri, px, py) chunks of a triangle span ``table`` (rasterize._raster_table), the same
     chunks as rasterize.rasterize for its row ``groups`` (rasterize.row_groups); ``row_max``:
     the widest row possible (the clip rectangle's width)."""
-    T, ys, n = table
-    T = np.ascontiguousarray(T, np.int64)
-    ys = np.ascontiguousarray(ys, np.int64)
-    n = np.ascontiguousarray(n, np.int64)
+    T, ys, n = _table_args(table)
     chunk = max(chunk, 1)
     cap = chunk + max(row_max, 1)  # a chunk ends within the row that reaches the cut
     kernel = _KERNELS["raster_spans"]
