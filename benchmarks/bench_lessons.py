@@ -22,6 +22,8 @@ the early-depth resolve).  Mesa's count is GL_FRAGMENT_SHADER_INVOCATIONS
 With moderngl and Mesa's EGL driver available, each Mesa driver (llvmpipe, softpipe) runs the
 same scenes in a subprocess (the Gallium driver is chosen per process by GALLIUM_DRIVER),
 through ``benchmarks/mgl_backend.py``: the unmodified lesson code drawing on a Mesa context.
+The run goes scene by scene - pywebgl, then a worker per driver for that scene - so the two
+sides of a ratio are measured close together in time.
 The table shows pywebgl's fps as a ratio to each driver's, and "match": the fraction of pixels
 of the last frame within 4/255 of pywebgl's in every channel (both PNGs are saved in
 ``--save-dir``).  Without moderngl/Mesa a line says the comparison was skipped and why.
@@ -243,11 +245,11 @@ def host_only_ms(name: str, args: argparse.Namespace) -> float:
     return statistics.median(times)
 
 
-def run_pywebgl(args: argparse.Namespace) -> list[SceneResult]:
+def run_pywebgl(args: argparse.Namespace, scenes: list[str]) -> list[SceneResult]:
     from pywebgl import Canvas
 
     out = []
-    for name in args.scenes:
+    for name in scenes:
         try:
             res = run_scene(name, "pywebgl", Canvas(W, H), args)
             res.host_ms = host_only_ms(name, args)
@@ -307,14 +309,14 @@ def mesa_worker(args: argparse.Namespace) -> int:
     return 0
 
 
-def run_mesa(driver: str, args: argparse.Namespace) -> dict[str, Any]:
+def run_mesa(driver: str, args: argparse.Namespace, scenes: list[str]) -> dict[str, Any]:
     env = dict(os.environ)
     env.update(LIBGL_ALWAYS_SOFTWARE="1", GALLIUM_DRIVER=driver)
     if driver == "llvmpipe":
         env["LP_NUM_THREADS"] = str(args.lp_threads)
     cmd = [sys.executable, str(Path(__file__).resolve()), "--worker", driver,
            "--frames", str(args.frames), "--warmup", str(args.warmup),
-           "--save-dir", args.save_dir, "--scenes", *args.scenes]  # fmt: skip
+           "--save-dir", args.save_dir, "--scenes", *scenes]  # fmt: skip
     if args.assets:
         cmd += ["--assets", args.assets]
     try:
@@ -459,8 +461,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--frames", type=int, default=20, help="timed frames per scene (default 20)")
     ap.add_argument("--warmup", type=int, default=3, help="untimed frames first (default 3)")
     ap.add_argument("--rounds", type=int, default=1, metavar="R",
-                    help="repeat the whole comparison R times, pooling the frame times "
-                    "(steadier figures on a shared machine; default 1)")  # fmt: skip
+                    help="repeat the comparison R times (each round scene by scene), pooling "
+                    "the frame times (steadier figures on a shared machine; default 1)")  # fmt: skip
     ap.add_argument("--scenes", nargs="+", type=check_scene_name, default=DEFAULT_SCENES,
                     metavar="NAME", help="lessonNN (1-16) and/or layers, or all (the 16 "
                     "lessons and layers); default: " + " ".join(DEFAULT_SCENES))  # fmt: skip
@@ -486,21 +488,22 @@ def main(argv: list[str] | None = None) -> int:
     args.mesa_skip_reason = "--no-mesa given" if args.no_mesa else mesa_available()
     print(f"pywebgl: {len(args.scenes)} scenes x {args.warmup}+{args.frames} frames",
           file=sys.stderr)  # fmt: skip
-    ours: list[SceneResult] = []
-    mesa: list[dict[str, Any]] = []
+    # Scene by scene, pywebgl then each Mesa driver (a fresh worker process per scene): the
+    # renderers of one scene run minutes apart at most, so a slow spell of this shared
+    # machine disturbs both sides of a ratio, not one.
+    ours: dict[str, SceneResult] = {}
+    mesa: dict[str, dict[str, Any]] = {}
     for rnd in range(args.rounds):
         if args.rounds > 1:
             print(f"round {rnd + 1} of {args.rounds}", file=sys.stderr)
-        ours = merge_rounds(ours, run_pywebgl(args))
-        if not args.mesa_skip_reason:
-            docs = []
+        for name in args.scenes:
+            (res,) = run_pywebgl(args, [name])
+            ours[name] = merge_rounds([ours[name]], [res])[0] if name in ours else res
+            if args.mesa_skip_reason:
+                continue
             for driver in args.drivers:
-                print(f"Mesa {driver} (subprocess)", file=sys.stderr)
-                docs.append(run_mesa(driver, args))
-            if mesa:
-                docs = [merge_mesa_rounds(a, b) for a, b in zip(mesa, docs, strict=True)]
-            mesa = docs
-    print_report(args, ours, mesa)
+                mesa[driver] = add_mesa_results(mesa.get(driver), run_mesa(driver, args, [name]))
+    print_report(args, [ours[n] for n in args.scenes], [mesa[d] for d in args.drivers if d in mesa])
     return 0
 
 
@@ -517,17 +520,26 @@ def merge_rounds(before: list[SceneResult], new: list[SceneResult]) -> list[Scen
     return new
 
 
-def merge_mesa_rounds(before: dict[str, Any], new: dict[str, Any]) -> dict[str, Any]:
-    """``merge_rounds`` for one Mesa driver's JSON document."""
-    if before.get("skipped") or new.get("skipped"):
+def add_mesa_results(before: dict[str, Any] | None, new: dict[str, Any]) -> dict[str, Any]:
+    """One Mesa driver's JSON document with another worker's results added: a new scene is
+    appended, a scene seen before (another round) gets its frame times pooled as in
+    ``merge_rounds``.  A worker that skipped (no Mesa) replaces nothing it cannot add to."""
+    if before is None or before.get("skipped"):
         return new
+    if new.get("skipped"):
+        return before
     old = {r["scene"]: r for r in before["results"]}
     for r in new["results"]:
         o = old.get(r["scene"])
-        if o and not (o.get("error") or r.get("error")):
+        if o is None:
+            before["results"].append(r)
+        elif o.get("error") or r.get("error"):
+            before["results"][before["results"].index(o)] = r
+        else:
             r["wall_ms"] = o["wall_ms"] + r["wall_ms"]
             r["cpu_ms"] = o["cpu_ms"] + r["cpu_ms"]
-    return new
+            before["results"][before["results"].index(o)] = r
+    return before
 
 
 if __name__ == "__main__":

@@ -94,7 +94,7 @@ def test_every_lesson_runs_on_llvmpipe(tmp_path: Path) -> None:
         frames=1, warmup=1, assets=None, save_dir=str(tmp_path), lp_threads=0,
         scenes=[f"lesson{n:02d}" for n in range(1, 17)] + ["layers"],
     )  # fmt: skip
-    doc = bench_lessons.run_mesa("llvmpipe", ns)
+    doc = bench_lessons.run_mesa("llvmpipe", ns, ns.scenes)
     if doc.get("skipped"):
         pytest.skip(doc["skipped"])
     assert [r["scene"] for r in doc["results"]] == ns.scenes
@@ -113,5 +113,12 @@ def test_rounds_pool_frame_times():
                                                     "cpu_ms": [cpu]}]}  # fmt: skip
 
     doc_a, doc_b = doc(3.0, 3.0), doc(5.0, 4.0)
-    out = bench_lessons.merge_mesa_rounds(doc_a, doc_b)
+    out = bench_lessons.add_mesa_results(doc_a, doc_b)
     assert out["results"][0]["wall_ms"] == [3.0, 5.0] and out["results"][0]["cpu_ms"] == [3.0, 4.0]
+    # scene by scene: another scene's worker appends; a skipped worker adds nothing
+    other = {"driver": "softpipe", "results": [{"scene": "lesson02", "wall_ms": [7.0],
+                                                "cpu_ms": [7.0]}]}  # fmt: skip
+    out = bench_lessons.add_mesa_results(out, other)
+    assert [r["scene"] for r in out["results"]] == ["lesson01", "lesson02"]
+    assert bench_lessons.add_mesa_results(out, {"driver": "softpipe", "skipped": "x"}) is out
+    assert bench_lessons.add_mesa_results(None, other) is other
