@@ -461,8 +461,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--frames", type=int, default=20, help="timed frames per scene (default 20)")
     ap.add_argument("--warmup", type=int, default=3, help="untimed frames first (default 3)")
     ap.add_argument("--rounds", type=int, default=1, metavar="R",
-                    help="repeat the comparison R times (each round scene by scene), pooling "
-                    "the frame times (steadier figures on a shared machine; default 1)")  # fmt: skip
+                    help="repeat the comparison R times (each round scene by scene), "
+                    "pooling the frame times (steadier on a shared machine; default 1)")  # fmt: skip
     ap.add_argument("--scenes", nargs="+", type=check_scene_name, default=DEFAULT_SCENES,
                     metavar="NAME", help="lessonNN (1-16) and/or layers, or all (the 16 "
                     "lessons and layers); default: " + " ".join(DEFAULT_SCENES))  # fmt: skip
