@@ -462,7 +462,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--warmup", type=int, default=3, help="untimed frames first (default 3)")
     ap.add_argument("--rounds", type=int, default=1, metavar="R",
                     help="repeat the comparison R times (each round scene by scene), "
-                    "pooling the frame times (steadier on a shared machine; default 1)")  # fmt: skip
+                    "pooling the frame times (steadier on a busy machine; default 1)")
     ap.add_argument("--scenes", nargs="+", type=check_scene_name, default=DEFAULT_SCENES,
                     metavar="NAME", help="lessonNN (1-16) and/or layers, or all (the 16 "
                     "lessons and layers); default: " + " ".join(DEFAULT_SCENES))  # fmt: skip
