@@ -173,11 +173,19 @@ def run_scene(name: str, backend: str, canvas: Any, args: argparse.Namespace,
     host.start()
     gl = host.gl
     frame, buf = _frame_function(host)
+    start = time.perf_counter()
     for i in range(args.warmup):
         if count_fragments is not None and i == args.warmup - 1:
             res.shaded = count_fragments(gl, frame)
         else:
             frame()
+    # ... then redraws of that same frame (the page's drawScene, no clock step, so every
+    # backend's last frame shows the same moment) for at least --warmup-ms: right after
+    # another process ran (the previous scene's Mesa worker) this machine runs slower for a
+    # while (caches, TLBs, clocks)
+    while (time.perf_counter() - start) * 1e3 < getattr(args, "warmup_ms", 0):
+        host.page.drawScene()
+        gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, buf)
     stats = getattr(getattr(gl, "renderer", None), "stats", None)
     before = dict(stats) if isinstance(stats, dict) else None
     for _ in range(args.frames):
@@ -316,6 +324,7 @@ def run_mesa(driver: str, args: argparse.Namespace, scenes: list[str]) -> dict[s
         env["LP_NUM_THREADS"] = str(args.lp_threads)
     cmd = [sys.executable, str(Path(__file__).resolve()), "--worker", driver,
            "--frames", str(args.frames), "--warmup", str(args.warmup),
+           "--warmup-ms", str(getattr(args, "warmup_ms", 0)),
            "--save-dir", args.save_dir, "--scenes", *scenes]  # fmt: skip
     if args.assets:
         cmd += ["--assets", args.assets]
@@ -397,7 +406,8 @@ def print_report(args: argparse.Namespace, ours: list[SceneResult],
                  mesa: list[dict[str, Any]]) -> None:  # fmt: skip
     rounds = f" x {args.rounds} rounds (pooled)" if args.rounds > 1 else ""
     print(f"pywebgl lesson benchmark: {W}x{H}, median of {args.frames} frames{rounds} after "
-          f"{args.warmup} warm-up, each frame = one animation frame + full readPixels")  # fmt: skip
+          f"{args.warmup} warm-up (and >= {args.warmup_ms:g} ms), each frame = one animation "
+          "frame + full readPixels")  # fmt: skip
     print(f"assets: {args.assets or 'built-in (generated)'}")
     print(machine_line())
     print(f"pywebgl pipeline: {pipeline_line()}")
@@ -460,6 +470,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--frames", type=int, default=20, help="timed frames per scene (default 20)")
     ap.add_argument("--warmup", type=int, default=3, help="untimed frames first (default 3)")
+    ap.add_argument("--warmup-ms", type=float, default=300.0, metavar="MS",
+                    help="then untimed redraws for at least MS ms (default 300)")
     ap.add_argument("--rounds", type=int, default=1, metavar="R",
                     help="repeat the comparison R times (each round scene by scene), "
                     "pooling the frame times (steadier on a busy machine; default 1)")
