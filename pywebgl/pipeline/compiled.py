@@ -111,21 +111,32 @@ def resolve_triangles(
     prim_bits: int,
     with_z: bool,
     disjoint: bool,
-    room: int,
-) -> tuple[int, np.ndarray]:
+    rows: tuple[np.ndarray, np.ndarray],
+) -> int:
     """Rasterize a triangle setup's span ``table`` (rasterize._raster_table) and reduce its
-    keys into ``scratch``; see the kernel.  Returns (fragments covered, the pixels touched:
-    flat indices, each once); ``room``: at most that many pixels can be touched.
+    keys into ``scratch``; see the kernel.  Returns the number of fragments covered.
     ``zplanes``: (t, 3) float64 window-z planes (c0, cx, cy); ``depth``: the flat float32
     depth buffer when ``test`` > 0; ``depth_bits``: the target's (framebuffer.py "depth
-    storage": 24 is float32 keys)."""
-    touched = np.empty(room, np.int64)
-    total, m = _KERNELS["resolve_triangles"](
-        *_table_args(table), np.ascontiguousarray(zplanes, np.float64), width, scratch,
-        *_depth_args(depth, test, depth_bits), -1 if flip is None else flip,
-        -1 if top is None else top, prim_bits, 1 if with_z else 0, disjoint, touched,
+    storage": 24 is float32 keys); ``rows``: the per-row extents (``row_extents``) that
+    the spans widen and ``collect_winners`` scans and empties."""
+    return int(
+        _KERNELS["resolve_triangles"](
+            *_table_args(table), np.ascontiguousarray(zplanes, np.float64), width, scratch,
+            *_depth_args(depth, test, depth_bits), -1 if flip is None else flip,
+            -1 if top is None else top, prim_bits, 1 if with_z else 0, disjoint, *rows,
+        )
     )  # fmt: skip
-    return int(total), touched[:m]
+
+
+def row_extents(height: int) -> tuple[np.ndarray, np.ndarray]:
+    """Empty per-row extents (first and last column reached) for ``resolve_triangles``."""
+    return np.full(height, np.iinfo(np.int64).max, np.int64), np.full(height, -1, np.int64)
+
+
+def empty_rows(rows: tuple[np.ndarray, np.ndarray], y0: int, y1: int) -> None:
+    """Empty the extents of rows y0..y1 (after a caller read the winners itself)."""
+    rows[0][y0 : y1 + 1] = np.iinfo(np.int64).max
+    rows[1][y0 : y1 + 1] = -1
 
 
 def emit_triangles(
@@ -147,16 +158,16 @@ def emit_triangles(
 
 
 def collect_winners(
-    scratch: np.ndarray, touched: np.ndarray, width: int, prim_bits: int, flip: int | None,
-    top: int | None,
+    scratch: np.ndarray, width: int, y0: int, y1: int, rows: tuple[np.ndarray, np.ndarray],
+    prim_bits: int, flip: int | None, top: int | None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
-    """(pix, tri, zq, px, py) of the winners of the ``touched`` pixels; their scratch
-    entries are reset.  See the kernel."""
-    tri, zq, px, py = _KERNELS["collect_winners"](
-        scratch, touched, width, prim_bits, -1 if flip is None else flip,
+    """(pix, tri, zq, px, py) of the winners in rows y0..y1 within their extents ``rows``,
+    in pixel order; their scratch entries are reset and the extents emptied.  See the
+    kernel."""
+    return _KERNELS["collect_winners"](
+        scratch, width, y0, y1, *rows, prim_bits, -1 if flip is None else flip,
         -1 if top is None else top,
     )  # fmt: skip
-    return touched, tri, zq, px, py
 
 
 _NO_FRONT = np.zeros(0, bool)

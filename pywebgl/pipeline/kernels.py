@@ -76,9 +76,23 @@ def _passes(test, a, b):
 
 
 @njit(**_OPTS)
+def _span_keys(zbuf, zbits, n, fkeys, max32, keys):
+    """Depth keys of a span's ``n`` float32 window z values ``zbuf`` (clamped already, NaN
+    kept) into ``keys``, as ``_depth_key``; a pass of its own (no branches on the span's
+    pixels) so that it vectorises."""
+    for k in range(n):
+        f = zbuf[k]
+        if fkeys:
+            keys[k] = np.int64(zbits[k]) if f == f else np.int64(0)
+        else:
+            g = f * max32
+            keys[k] = np.int64(np.rint(g)) if g == g else np.int64(-9223372036854775807 - 1)
+
+
+@njit(**_OPTS)
 def resolve_triangles(T, ys, n, zp, width, scratch, depth, depth_i32, test, fkeys,
                       max32, max64, flip, top, prim_bits, zmode, disjoint,
-                      touched):  # fmt: skip
+                      rmin, rmax):  # fmt: skip
     """Per-pixel minimum keys of triangles 0..t-1 into ``scratch`` (flat int64, KEY_MAX
     where empty): the key of interpolate.plane_z_sort_keys, (zk << prim_bits) | order
     in wrapping int64 arithmetic, zk = _depth_key of (c0 + cx*px) + cy*py (or flip - zk),
@@ -86,13 +100,13 @@ def resolve_triangles(T, ys, n, zp, width, scratch, depth, depth_i32, test, fkey
     ``test`` > 0: a fragment failing the depth test against ``depth`` is dropped before
     the minimum; SoftwareRenderer tests the winner instead, which is equivalent because
     the test is monotone in the key (the winner passes iff some fragment passes).
-    Each pixel that receives its first key is appended to ``touched`` (room for every
-    pixel of the draw's box).  Returns (fragments covered, pixels touched)."""
+    Each span widens its row's extent [rmin[y], rmax[y]] (what ``collect_winners`` scans).
+    A span is keyed in passes over contiguous buffers (z, keys, then the minimum), which
+    vectorise.  Returns the number of fragments covered."""
     total = 0
-    m = 0
-    kmax = np.int64(9223372036854775807)
-    fbuf = np.empty(1, np.float32)
-    fbits = fbuf.view(np.int32)
+    zbuf = np.empty(width + 1, np.float32)
+    zbits = zbuf.view(np.int32)
+    keys = np.empty(width + 1, np.int64)
     for t in range(ys.shape[0]):
         zc, zx, zy = zp[t, 0], zp[t, 1], zp[t, 2]
         order = t if top < 0 else top - t
@@ -101,32 +115,37 @@ def resolve_triangles(T, ys, n, zp, width, scratch, depth, depth_i32, test, fkey
             lo, hi = _span(T, t, py)
             if hi < lo:
                 continue
-            total += hi - lo + 1
-            row = py * width
+            cnt = hi - lo + 1
+            total += cnt
+            if lo < rmin[py]:
+                rmin[py] = lo
+            if hi > rmax[py]:
+                rmax[py] = hi
+            base = py * width + lo
+            if zmode == 0:
+                for k in range(cnt):
+                    if disjoint or order < scratch[base + k]:
+                        scratch[base + k] = order
+                continue
             yterm = zy * np.float64(py)
-            for px in range(lo, hi + 1):
-                p = row + px
-                key = np.int64(order)
-                if zmode != 0:
-                    zk = _depth_key((zc + zx * np.float64(px)) + yterm, fkeys, max32,
-                                    fbuf, fbits)  # fmt: skip
+            for k in range(cnt):
+                zbuf[k] = np.float32(_clamp01((zc + zx * np.float64(lo + k)) + yterm))
+            _span_keys(zbuf, zbits, cnt, fkeys, max32, keys)
+            for k in range(cnt):
+                zk = keys[k]
+                if flip >= 0:
+                    zk = flip - zk
+                key = (zk << prim_bits) | order
+                ok = True
+                if test > 0:
+                    zu = key >> prim_bits  # what the NumPy path tests: from the key
                     if flip >= 0:
-                        zk = flip - zk
-                    key = (zk << prim_bits) | order
-                    if test > 0:
-                        zu = key >> prim_bits  # what the NumPy path tests: from the key
-                        if flip >= 0:
-                            zu = flip - zu
-                        if not _passes(test, zu, _stored_key(depth, depth_i32, p, fkeys,
-                                                             max64)):  # fmt: skip
-                            continue
-                old = scratch[p]
-                if disjoint or key < old:
-                    scratch[p] = key
-                    if old == kmax:
-                        touched[m] = p
-                        m += 1
-    return total, m
+                        zu = flip - zu
+                    ok = _passes(test, zu, _stored_key(depth, depth_i32, base + k, fkeys,
+                                                       max64))  # fmt: skip
+                if ok and (disjoint or key < scratch[base + k]):
+                    scratch[base + k] = key
+    return total
 
 
 @njit(**_OPTS)
@@ -177,31 +196,42 @@ def emit_triangles(T, ys, n, zp, width, depth, depth_i32, test, fkeys, max32, ma
 
 
 @njit(**_OPTS)
-def collect_winners(scratch, touched, width, prim_bits, flip, top):
-    """The winners of the pixels ``touched`` (in that order): flat pixel, primitive
-    (``key & mask``, or ``top - that`` when top >= 0), unflipped depth key, x, y; their
-    scratch entries are reset to KEY_MAX.  (The NumPy path: flatnonzero over the rows,
-    take, shift, mask; the order of winners does not change any result - they are
-    distinct pixels, shaded independently.)"""
+def collect_winners(scratch, width, y0, y1, rmin, rmax, prim_bits, flip, top):
+    """The winners in the row extents [rmin[y], rmax[y]] of rows y0..y1 (what
+    ``resolve_triangles`` reached), in pixel order: flat pixel, primitive (``key & mask``, or
+    ``top - that`` when top >= 0), unflipped depth key, x, y; their scratch entries are reset
+    to KEY_MAX and the extents emptied.  (The NumPy path: flatnonzero over the rows, take,
+    shift, mask.)"""
     mask = (np.int64(1) << prim_bits) - 1
     kmax = np.int64(9223372036854775807)
-    m = touched.shape[0]
-    tri = np.empty(m, np.int64)
-    zq = np.empty(m, np.int64)
-    xs = np.empty(m, np.int64)
-    yv = np.empty(m, np.int64)
-    for j in range(m):
-        p = touched[j]
-        k = scratch[p]
-        scratch[p] = kmax
-        low = k & mask
-        tri[j] = low if top < 0 else top - low
-        z = k >> prim_bits
-        zq[j] = flip - z if flip >= 0 else z
-        y = p // width
-        yv[j] = y
-        xs[j] = p - y * width
-    return tri, zq, xs, yv
+    cap = 0
+    for y in range(y0, y1 + 1):
+        if rmax[y] >= rmin[y]:
+            cap += rmax[y] - rmin[y] + 1
+    pix = np.empty(cap, np.int64)
+    tri = np.empty(cap, np.int64)
+    zq = np.empty(cap, np.int64)
+    xs = np.empty(cap, np.int64)
+    yv = np.empty(cap, np.int64)
+    m = 0
+    for y in range(y0, y1 + 1):
+        row = y * width
+        for x in range(rmin[y], rmax[y] + 1):
+            k = scratch[row + x]
+            if k == kmax:
+                continue
+            scratch[row + x] = kmax
+            low = k & mask
+            pix[m] = row + x
+            tri[m] = low if top < 0 else top - low
+            z = k >> prim_bits
+            zq[m] = flip - z if flip >= 0 else z
+            xs[m] = x
+            yv[m] = y
+            m += 1
+        rmin[y] = 9223372036854775807
+        rmax[y] = -1
+    return pix[:m], tri[:m], zq[:m], xs[:m], yv[:m]
 
 
 @njit(**_OPTS)

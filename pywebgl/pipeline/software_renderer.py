@@ -199,6 +199,7 @@ class SoftwareRenderer:
         # (FragmentBatch), "shaded" (FragmentOutput).  None costs nothing.
         self.tracer = None
         self._scratch: np.ndarray | None = None
+        self._rows: tuple | None = None  # per-row extents of the compiled resolve
         self._stamp: np.ndarray | None = None  # int32 image for _distinct
         self._sampler_cache: dict = {}
         self.stats = {"draws": 0, "fragments_rasterized": 0, "fragments_shaded": 0}
@@ -652,27 +653,37 @@ class SoftwareRenderer:
             return
         b = bbox[live] if not live.all() else bbox
         box = (int(b[:, 0].min()), int(b[:, 1].min()), int(b[:, 2].max()), int(b[:, 3].max()))
-        room = (box[2] - box[0] + 1) * (box[3] - box[1] + 1)
-        total, touched = compiled_kernels.resolve_triangles(
+        rows = self._rows_for(height)
+        total = compiled_kernels.resolve_triangles(
             _raster_table(setup), _plane_table(setup)[:, 2], width, scratch, views.depth,
-            test, bits, flip, order_top, _PRIM_BITS, with_z, ctx.disjoint, room,
+            test, bits, flip, order_top, _PRIM_BITS, with_z, ctx.disjoint, rows,
         )  # fmt: skip
         self.stats["fragments_rasterized"] += total
-        if touched.shape[0] == 0:
+        if total == 0:
             return
         if ctx.quads and not ctx.defer:
             sc2 = scratch[: width * height].reshape(height, width)
             self._resolved_quads(ctx, mode, sc2, *box)
+            compiled_kernels.empty_rows(rows, box[1], box[3])
             return
         pix, tri, zq, px, py = compiled_kernels.collect_winners(
-            scratch, touched, width, _PRIM_BITS, flip, order_top
+            scratch, width, box[1], box[3], rows, _PRIM_BITS, flip, order_top
         )
+        if pix.shape[0] == 0:
+            return
         if not with_z:
             zq = None
         if ctx.defer:
             self._defer_winners(ctx, pix, tri, zq, box, px, py)
             return
         self._shade_winners(ctx, tri, px, py, zq, pix)
+
+    def _rows_for(self, height: int) -> tuple[np.ndarray, np.ndarray]:
+        """The per-row extents of the compiled resolve (kept empty between draws)."""
+        rows = self._rows
+        if rows is None or rows[0].shape[0] < height:
+            rows = self._rows = compiled_kernels.row_extents(height)
+        return rows
 
     def _resolved_direct(self, ctx: _DrawContext, parts: list[tuple]) -> None:
         """``_draw_resolved`` without the scratch image: every fragment is its pixel's winner.
