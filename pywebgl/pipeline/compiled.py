@@ -76,6 +76,7 @@ def build() -> None:
         "write_rgba8",
         "raster_spans",
         "setup_triangles",
+        "claim_winners",
     )}  # fmt: skip
 
 
@@ -276,3 +277,25 @@ def winner_quads(
         -1 if flip is None else flip, -1 if top is None else top, with_z,
     )  # fmt: skip
     return tri, px, py, cov, zq if with_z else None
+
+
+_NO_OWNER = np.zeros(1, np.int16)
+_NO_KEYS = np.zeros(0, np.int64)
+
+
+def claim_winners(
+    pix: np.ndarray, zq: np.ndarray | None, py: np.ndarray, depth: np.ndarray | None,
+    depth_bits: int, owner: np.ndarray | None, d: int,
+) -> tuple[int, int]:  # fmt: skip
+    """Write the winners' depth (when ``depth``, the flat float32 buffer, and their keys
+    ``zq`` are given) and claim them for deferred draw ``d`` in ``owner`` (when given);
+    returns the lowest and highest row.  See the kernel."""
+    fkeys = depth_is_float(depth_bits)
+    maxv = float((1 << depth_bits) - 1) if depth_bits and not fkeys else 1.0
+    write = depth is not None and zq is not None
+    dep = depth if write else _NO_DEPTH
+    ylo, yhi = _KERNELS["claim_winners"](
+        pix, zq if write else _NO_KEYS, py, dep, dep.view(np.int32), write, fkeys, maxv,
+        _NO_OWNER if owner is None else owner, d, owner is not None,
+    )  # fmt: skip
+    return int(ylo), int(yhi)

@@ -490,3 +490,29 @@ def setup_triangles(verts, prim, fx, fy, fz, ccw_front, cull, has_offset, off_fa
         F[k] = front
         k += 1
     return k, V, P, F, PL, E, BB, TT, YS, NR
+
+
+@njit(**_OPTS)
+def claim_winners(pix, zq, py, depth, depth_i32, write_depth, fkeys, max64, owner, d, claim):
+    """SoftwareRenderer._defer_winners for resolved winners: their depth written now
+    (framebuffer.depth_from_keys: the float32 bit pattern of a float key, truncated to 32
+    bits as ``astype(int32)``; a unorm key divided by 2**bits - 1 in float64, then rounded to
+    float32) and, with ``claim``, the owner image entry set to draw ``d``.  Returns the rows
+    reached (lowest, highest)."""
+    ylo = np.int64(9223372036854775807)
+    yhi = np.int64(-1)
+    for j in range(pix.shape[0]):
+        p = pix[j]
+        if write_depth:
+            if fkeys:
+                depth_i32[p] = np.int32(zq[j])
+            else:
+                depth[p] = np.float32(np.float64(zq[j]) / max64)
+        if claim:
+            owner[p] = d
+        y = py[j]
+        if y < ylo:
+            ylo = y
+        if y > yhi:
+            yhi = y
+    return ylo, yhi

@@ -409,7 +409,24 @@ class SoftwareRenderer:
         views, state = ctx.views, ctx.call.state
         width = views.width
         bits = views.target.depth_bits
-        if state.depth_test and views.has_depth and state.depth_mask:
+        write_depth = state.depth_test and views.has_depth and state.depth_mask
+        if (self.compiled and py is not None and (zq is not None or not write_depth)
+                and (views.depth is not None or not write_depth)):  # fmt: skip
+            # one kernel pass: depth written, pixels claimed (the code below, compiled)
+            claim = any(state.color_mask)
+            p = self._pending_for(views) if claim else None
+            d = len(p.draws) if claim else 0
+            ylo, yhi = compiled_kernels.claim_winners(
+                touched, zq if write_depth else None, py,
+                views.depth if write_depth else None, bits, self._owner if claim else None, d,
+            )  # fmt: skip
+            if claim:
+                p.draws.append(ctx)
+                ctx.claim = (touched, tri, box, px, py)
+                p.nbytes += ctx.varyings.nbytes + 4 * touched.nbytes
+                p.ylo, p.yhi = min(p.ylo, ylo), max(p.yhi, yhi)
+            return
+        if write_depth:
             if zq is None:
                 if px is None:
                     py, px = _split_sorted(touched, width)
@@ -417,12 +434,7 @@ class SoftwareRenderer:
             views.set_depth(touched, depth_from_keys(zq, bits))
         if not any(state.color_mask):
             return  # depth only: the pixels keep their colour and its owner
-        p = self._pending
-        if p is None:
-            p = self._pending = _Deferred(views)
-            size = width * views.target.height
-            if self._owner is None or self._owner.shape[0] < size:
-                self._owner = np.full(size, -1, dtype=np.int16)
+        p = self._pending_for(views)
         d = len(p.draws)
         p.draws.append(ctx)
         ctx.claim = (touched, tri, box, px, py)
@@ -434,6 +446,17 @@ class SoftwareRenderer:
         else:
             p.ylo = min(p.ylo, int(py.min()))
             p.yhi = max(p.yhi, int(py.max()))
+
+    def _pending_for(self, views: TargetViews) -> _Deferred:
+        """The pending deferred draws (started for ``views`` when there are none), with an
+        owner image large enough for the target."""
+        p = self._pending
+        if p is None:
+            p = self._pending = _Deferred(views)
+            size = views.width * views.target.height
+            if self._owner is None or self._owner.shape[0] < size:
+                self._owner = np.full(size, -1, dtype=np.int16)
+        return p
 
     def _flush_pending(self, p: _Deferred) -> None:
         """Shade the pixels each deferred draw still owns, one draw at a time."""
