@@ -644,9 +644,10 @@ class SoftwareRenderer:
 
     def _draw_resolved_compiled(self, ctx: _DrawContext, mode: str) -> None:
         """``_draw_resolved`` for triangles with the compiled kernels: one loop rasterizes,
-        keys, depth-tests and reduces every fragment into the scratch image and lists the
-        pixels it touched, a second reads their winners (pipeline/compiled.py; identical
-        results).  Disjoint primitives without quads emit their fragments directly."""
+        keys, depth-tests and reduces every fragment into the scratch image, widening each
+        row's reached extent; a second reads the winners within those extents
+        (pipeline/compiled.py; identical results).  Disjoint primitives without quads emit
+        their fragments directly."""
         views, setup = ctx.views, ctx.setup
         width = views.width
         height = views.target.height
