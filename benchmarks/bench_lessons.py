@@ -468,13 +468,13 @@ def print_report(args: argparse.Namespace, ours: list[SceneResult],
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--frames", type=int, default=20, help="timed frames per scene (default 20)")
+    ap.add_argument("--frames", type=int, default=30, help="timed frames per scene (default 30)")
     ap.add_argument("--warmup", type=int, default=3, help="untimed frames first (default 3)")
     ap.add_argument("--warmup-ms", type=float, default=300.0, metavar="MS",
                     help="then untimed redraws for at least MS ms (default 300)")
-    ap.add_argument("--rounds", type=int, default=1, metavar="R",
+    ap.add_argument("--rounds", type=int, default=2, metavar="R",
                     help="repeat the comparison R times (each round scene by scene), "
-                    "pooling the frame times (steadier on a busy machine; default 1)")
+                    "pooling the frame times (steadier on a busy machine; default 2)")
     ap.add_argument("--scenes", nargs="+", type=check_scene_name, default=DEFAULT_SCENES,
                     metavar="NAME", help="lessonNN (1-16) and/or layers, or all (the 16 "
                     "lessons and layers); default: " + " ".join(DEFAULT_SCENES))  # fmt: skip
