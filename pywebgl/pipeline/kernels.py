@@ -36,23 +36,6 @@ def _clamp01(z):
 
 
 @njit(**_OPTS)
-def _depth_key(z, fkeys, max32, fbuf, fbits):
-    """Window z (float64, unclamped) -> depth key: interpolate._plane_z's clamp, then
-    framebuffer.quantize_depth
-    (unorm: float32 product, half to even, NaN -> INT64_MIN as NumPy's cast gives on
-    x86; ``fkeys`` (24-bit, float32 storage): the float32 bit pattern, NaN -> 0)."""
-    z = _clamp01(z)
-    if fkeys:
-        f = np.float32(z)
-        fbuf[0] = f if f == f else np.float32(0.0)
-        return np.int64(fbits[0])
-    f = np.float32(z) * max32
-    if f != f:
-        return np.int64(-9223372036854775807 - 1)
-    return np.int64(np.rint(f))
-
-
-@njit(**_OPTS)
 def _stored_key(depth, depth_i32, p, fkeys, max64):
     """framebuffer.stored_depth_keys of pixel ``p``."""
     if fkeys:
@@ -76,10 +59,20 @@ def _passes(test, a, b):
 
 
 @njit(**_OPTS)
+def _span_z(zbuf, n, lo, zc, zx, yterm):
+    """Window z of a span's ``n`` pixels from column ``lo`` into ``zbuf``: interpolate._plane_z,
+    (c0 + cx*px) + cy*py in float64 (``yterm`` = cy*py), clamped (``_clamp01``), as float32."""
+    for k in range(n):
+        zbuf[k] = np.float32(_clamp01((zc + zx * np.float64(lo + k)) + yterm))
+
+
+@njit(**_OPTS)
 def _span_keys(zbuf, zbits, n, fkeys, max32, keys):
-    """Depth keys of a span's ``n`` float32 window z values ``zbuf`` (clamped already, NaN
-    kept) into ``keys``, as ``_depth_key``; a pass of its own (no branches on the span's
-    pixels) so that it vectorises."""
+    """framebuffer.quantize_depth of a span's ``n`` float32 window z values ``zbuf`` (from
+    ``_span_z``; ``zbits`` their int32 view) into ``keys``: unorm keys rint(z * max32) in
+    float32, half to even, NaN -> INT64_MIN as NumPy's cast gives on x86; ``fkeys`` (24-bit,
+    float32 storage): the float32 bit pattern, NaN -> 0.  A pass of its own (no branches on
+    the span's pixels) so that it vectorises."""
     for k in range(n):
         f = zbuf[k]
         if fkeys:
@@ -95,7 +88,7 @@ def resolve_triangles(T, ys, n, zp, width, scratch, depth, depth_i32, test, fkey
                       rmin, rmax):  # fmt: skip
     """Per-pixel minimum keys of triangles 0..t-1 into ``scratch`` (flat int64, KEY_MAX
     where empty): the key of interpolate.plane_z_sort_keys, (zk << prim_bits) | order
-    in wrapping int64 arithmetic, zk = _depth_key of (c0 + cx*px) + cy*py (or flip - zk),
+    in wrapping int64 arithmetic, zk = the span's key (_span_z, _span_keys) (or flip - zk),
     order = tri (or top - tri).  ``zmode`` 0: key = top - tri, no z (the "last" mode).
     ``test`` > 0: a fragment failing the depth test against ``depth`` is dropped before
     the minimum; SoftwareRenderer tests the winner instead, which is equivalent because
@@ -127,9 +120,7 @@ def resolve_triangles(T, ys, n, zp, width, scratch, depth, depth_i32, test, fkey
                     if disjoint or order < scratch[base + k]:
                         scratch[base + k] = order
                 continue
-            yterm = zy * np.float64(py)
-            for k in range(cnt):
-                zbuf[k] = np.float32(_clamp01((zc + zx * np.float64(lo + k)) + yterm))
+            _span_z(zbuf, cnt, lo, zc, zx, zy * np.float64(py))
             _span_keys(zbuf, zbits, cnt, fkeys, max32, keys)
             for k in range(cnt):
                 zk = keys[k]
@@ -153,8 +144,8 @@ def emit_triangles(T, ys, n, zp, width, depth, depth_i32, test, fkeys, max32, ma
                    zmode):  # fmt: skip
     """The fragments of disjoint triangles (no pixel covered twice: each is its pixel's
     winner) that pass the depth test, in rasterizer order: (pix, tri, zq, px, py,
-    covered count).  As SoftwareRenderer._resolved_direct: zq = the unshifted
-    _depth_key, tested against the buffer as it is."""
+    covered count).  As SoftwareRenderer._resolved_direct: zq = the unshifted key
+    (_span_z, _span_keys), tested against the buffer as it is."""
     total = 0
     for t in range(ys.shape[0]):
         for r in range(n[t]):
@@ -166,26 +157,28 @@ def emit_triangles(T, ys, n, zp, width, depth, depth_i32, test, fkeys, max32, ma
     zq = np.empty(total, np.int64)
     xs = np.empty(total, np.int64)
     yv = np.empty(total, np.int64)
-    fbuf = np.empty(1, np.float32)
-    fbits = fbuf.view(np.int32)
+    zbuf = np.empty(width + 1, np.float32)
+    zbits = zbuf.view(np.int32)
+    keys = np.zeros(width + 1, np.int64)  # stays 0 without z (zmode 0)
     m = 0
     for t in range(ys.shape[0]):
         zc, zx, zy = zp[t, 0], zp[t, 1], zp[t, 2]
         for r in range(n[t]):
             py = ys[t] + r
             lo, hi = _span(T, t, py)
+            if hi < lo:
+                continue
             row = py * width
-            yterm = zy * np.float64(py)
+            if zmode != 0:
+                _span_z(zbuf, hi - lo + 1, lo, zc, zx, zy * np.float64(py))
+                _span_keys(zbuf, zbits, hi - lo + 1, fkeys, max32, keys)
             for px in range(lo, hi + 1):
                 p = row + px
-                zk = np.int64(0)
-                if zmode != 0:
-                    zk = _depth_key((zc + zx * np.float64(px)) + yterm, fkeys, max32,
-                                    fbuf, fbits)  # fmt: skip
-                    if test > 0 and not _passes(
-                        test, zk, _stored_key(depth, depth_i32, p, fkeys, max64)
-                    ):
-                        continue
+                zk = keys[px - lo]
+                if test > 0 and not _passes(
+                    test, zk, _stored_key(depth, depth_i32, p, fkeys, max64)
+                ):
+                    continue
                 pix[m] = p
                 tri[m] = t
                 zq[m] = zk

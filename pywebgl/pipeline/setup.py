@@ -184,6 +184,14 @@ def raster_table_small(cols: list, ys: list, ns: list) -> tuple:
 SMALL_SETUP = 4  # at most this many triangles: set up with Python scalars (_setup_small)
 
 
+def _polygon_offset(state: FixedFunctionState, depth_bits: int) -> tuple[float, float] | None:
+    """(factor, r * units) of an enabled polygon offset (section 3.5.2), else None."""
+    if not state.polygon_offset_fill:
+        return None
+    factor, units = state.polygon_offset
+    return float(factor), depth_unit(depth_bits) * float(units)
+
+
 def _setup_small(
     prims: PrimitiveBatch,
     win: WindowVertices,
@@ -212,10 +220,7 @@ def _setup_small(
         zl = win.z.take(verts).tolist()
     ccw_front = state.front_face == gl.CCW
     cull = state.cull_face if state.cull_face_enabled else None
-    offset = None
-    if state.polygon_offset_fill:
-        factor, units = state.polygon_offset
-        offset = (float(factor), depth_unit(depth_bits) * float(units))
+    offset = _polygon_offset(state, depth_bits)
     x0r, y0r, x1r, y1r = rect
     out_v, out_prim, out_front, out_p, out_e, out_b, out_r, out_yn = ([] for _ in range(8))
     for j, (v0, v1, v2) in enumerate(vl):
@@ -301,10 +306,7 @@ def _setup_compiled(prims, win, state, rect, depth_bits, top_is_high_y) -> Primi
     was clipped into pieces (their facing comes from the summed area: the NumPy path)."""
     from pywebgl.pipeline import compiled
 
-    offset = None
-    if state.polygon_offset_fill:
-        factor, units = state.polygon_offset
-        offset = (float(factor), depth_unit(depth_bits) * float(units))
+    offset = _polygon_offset(state, depth_bits)
     got = compiled.setup_triangles(
         prims.verts, prims.prim, win.fx, win.fy, win.z, state.front_face == gl.CCW,
         state.cull_face if state.cull_face_enabled else None, offset, rect, top_is_high_y,
