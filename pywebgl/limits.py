@@ -47,8 +47,3 @@ RENDERER = "pywebgl software rasterizer (NumPy)"
 VERSION = "WebGL 1.0 (pywebgl)"
 SHADING_LANGUAGE_VERSION = "WebGL GLSL ES 1.0 (pywebgl)"
 
-SUPPORTED_EXTENSIONS = (
-    "OES_standard_derivatives",
-    "OES_element_index_uint",
-    "WEBGL_lose_context",
-)

@@ -114,7 +114,7 @@ class DrawAPI:
             self._error(E.INVALID_VALUE, "drawElements: negative count")
             return
         dtype = _INDEX_TYPES.get(ty)
-        if ty == E.UNSIGNED_INT and "OES_element_index_uint" in self._enabled_extensions:
+        if ty == E.UNSIGNED_INT and self._extension_enabled("OES_element_index_uint"):
             dtype = np.dtype("<u4")
         if dtype is None:
             self._error(E.INVALID_ENUM, "drawElements: type")

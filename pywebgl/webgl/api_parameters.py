@@ -142,7 +142,7 @@ class ParameterAPI:
         p = V.to_int(pname, "pname")
         if (
             p == E.FRAGMENT_SHADER_DERIVATIVE_HINT_OES
-            and "OES_standard_derivatives" in self._enabled_extensions
+            and self._extension_enabled("OES_standard_derivatives")
         ):
             return self._hints.fragment_shader_derivative
         getter = PARAMETERS.get(p)

@@ -229,7 +229,7 @@ class StateAPI:
         t, m = V.to_int(target), V.to_int(mode)
         derivative = (
             t == E.FRAGMENT_SHADER_DERIVATIVE_HINT_OES
-            and "OES_standard_derivatives" in self._enabled_extensions
+            and self._extension_enabled("OES_standard_derivatives")
         )
         if t != E.GENERATE_MIPMAP_HINT and not derivative:
             self._error(E.INVALID_ENUM, "hint: target")

@@ -42,9 +42,9 @@ from pywebgl.webgl.api_state import StateAPI
 from pywebgl.webgl.api_textures import TextureAPI
 from pywebgl.webgl.canvas import Canvas
 from pywebgl.webgl.context_factory import register_context_factory
-from pywebgl.webgl.context_loss import WEBGL_lose_context
 from pywebgl.webgl.enums import WebGLConstants
 from pywebgl.webgl.errors import ErrorFlags, WebGLDebugError
+from pywebgl.webgl.extensions import extension_names, lookup
 from pywebgl.webgl.memory import StorageBudget
 from pywebgl.webgl.objects import (
     WebGLBuffer,
@@ -71,27 +71,6 @@ from pywebgl.webgl.validate import to_int
 
 DEPTH_BITS = 24
 STENCIL_BITS = 8
-
-
-class OES_standard_derivatives:  # noqa: N801 - the extension's WebGL name
-    """Extension object for OES_standard_derivatives."""
-
-    FRAGMENT_SHADER_DERIVATIVE_HINT_OES = E.FRAGMENT_SHADER_DERIVATIVE_HINT_OES
-
-
-class OES_element_index_uint:  # noqa: N801
-    """Extension object for OES_element_index_uint (no members: UNSIGNED_INT indices)."""
-
-
-class _GenericExtension:
-    """Extension object for an extension without members (expandos can be set on it)."""
-
-
-_EXTENSION_CLASSES = {
-    "OES_standard_derivatives": OES_standard_derivatives,
-    "OES_element_index_uint": OES_element_index_uint,
-    "WEBGL_lose_context": WEBGL_lose_context,
-}
 
 
 def _default_renderer() -> Renderer:
@@ -271,23 +250,26 @@ class WebGLRenderingContext(
         return False  # a lost context has another class (context_loss.py)
 
     def getSupportedExtensions(self) -> list[str]:
-        return list(limits.SUPPORTED_EXTENSIONS)
+        return extension_names()
 
     def getExtension(self, name: str) -> object | None:
-        """Enable and return an extension object (names are ASCII case-insensitive)."""
+        """Enable and return an extension object (names are ASCII case-insensitive; the same
+        object on every call, WebGL 1.0 section 5.14.14); None for a name not offered."""
         if not isinstance(name, str):
             raise TypeError("extension name must be a string")
-        for ext in limits.SUPPORTED_EXTENSIONS:
-            if ext.lower() == name.lower():
-                if ext not in self._extension_objects:
-                    cls = _EXTENSION_CLASSES.get(ext)
-                    if cls is WEBGL_lose_context:  # the one extension bound to its context
-                        self._extension_objects[ext] = WEBGL_lose_context(self)
-                    else:
-                        self._extension_objects[ext] = (cls or _GenericExtension)()
-                    self._enabled_extensions.add(ext)
-                return self._extension_objects[ext]
-        return None
+        ext = lookup(name)
+        if ext is None:
+            return None
+        obj = self._extension_objects.get(ext.name)
+        if obj is None:
+            obj = self._extension_objects[ext.name] = ext.factory(self)
+            self._enabled_extensions.add(ext.name)
+        return obj
+
+    def _extension_enabled(self, name: str) -> bool:
+        """True once ``getExtension(name)`` was called on this context (and not forgotten by
+        a restore): the check every API rule an extension adds goes through."""
+        return name in self._enabled_extensions
 
     def finish(self) -> None:
         """Complete all deferred rendering (ES 2.0.25 section 5.1)."""

@@ -288,24 +288,3 @@ def _arity_check(original: Callable) -> Callable[[Any, tuple, dict], None]:
                             f"({len(args)} given)")
 
     return check
-
-
-# -- WEBGL_lose_context ----------------------------------------------------------------------
-class WEBGL_lose_context:  # noqa: N801 - the extension's WebGL name
-    """Extension object: simulate losing and restoring the context (WebGL extension #3)."""
-
-    def __init__(self, gl: Any) -> None:
-        self._gl = gl
-
-    def loseContext(self) -> None:
-        gl = self._gl
-        if is_lost(gl):
-            gl._error(E.INVALID_OPERATION, "loseContext: the context is already lost")
-            return
-        lose_context(gl, "WEBGL_lose_context.loseContext()")
-
-    def restoreContext(self) -> None:
-        gl = self._gl
-        if not request_restore(gl):
-            gl._error(E.INVALID_OPERATION, "restoreContext: the context is not lost, or its "
-                      "webglcontextlost event was not default-prevented")

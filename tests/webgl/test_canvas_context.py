@@ -180,12 +180,13 @@ def test_misc_context(gl):
     assert gl.isContextLost() is False
     gl.finish()
     gl.flush()
-    assert gl.getSupportedExtensions() == [
-        "OES_standard_derivatives", "OES_element_index_uint", "WEBGL_lose_context"]
+    names = gl.getSupportedExtensions()
+    assert names == sorted(names)
+    assert {"OES_standard_derivatives", "OES_element_index_uint", "WEBGL_lose_context"} <= set(names)
     ext = gl.getExtension("oes_standard_derivatives")
     assert ext is gl.getExtension("OES_standard_derivatives")
     assert ext.FRAGMENT_SHADER_DERIVATIVE_HINT_OES == 0x8B8B
-    assert gl.getExtension("WEBGL_debug_renderer_info") is None  # not supported
+    assert gl.getExtension("WEBGL_no_such_extension") is None  # not offered
     assert gl.getExtension("OES_element_index_uint") is not None
     with pytest.raises(TypeError):
         gl.getExtension(None)

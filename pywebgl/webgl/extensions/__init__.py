@@ -1,0 +1,88 @@
+"""WebGL 1 extensions: one module each, one registry.
+
+Every extension lives in its own module here, named after it in lower case
+(``angle_instanced_arrays.py`` for ANGLE_instanced_arrays).  A module defines the extension
+object's class (named exactly as WebGL names it, holding the extension's constants and methods)
+and a module-level ``EXTENSION = Extension(name, factory)``.  ``_MODULES`` below lists the
+modules in the order ``getSupportedExtensions()`` reports them.
+
+What the registry owns is small: which names exist, and how an extension object is made for a
+context.  The state an extension adds lives where the rest of that state lives (``state.py``,
+``objects.py``), checked by the API mixins through ``ctx._extension_enabled(name)``; the GLSL
+side of an extension (``#extension``, its ``GL_*`` macro, built-ins) is the compiler's table
+``pywebgl.glsl.preprocess.SUPPORTED_EXTENSIONS``, fed with the names enabled on the context
+(WebGL 1.0 section 5.14.14: a shader sees an extension only once ``getExtension`` enabled it).
+
+``getExtension`` returns the same object on every call for a context (WebGL 1.0 section 5.14.14)
+until the context is lost and restored, when extension objects other than WEBGL_lose_context are
+forgotten (``context_loss.py``).  Methods of an extension object of a lost context do nothing and
+return ``None`` (``ExtensionObject._live()``), as WebGL 1.0 section 5.15.2 says for the
+context's own methods.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+__all__ = ["Extension", "ExtensionObject", "REGISTRY", "extension_names", "lookup"]
+
+
+@dataclass(frozen=True)
+class Extension:
+    """One extension: its WebGL name and how its object is made for a context."""
+
+    name: str
+    factory: Callable[[Any], object]  # context -> the extension object
+
+
+class ExtensionObject:
+    """Base of extension objects: keeps the context they were obtained from.
+
+    Subclasses hold the extension's constants as class attributes and its methods as plain
+    methods, which report errors through ``self._gl._error`` as the context's own do.
+    """
+
+    def __init__(self, gl: Any) -> None:
+        self._gl = gl
+
+    def _live(self) -> Any:
+        """The context, or None when it is lost (extension methods then do nothing)."""
+        gl = self._gl
+        return None if gl.isContextLost() else gl
+
+
+# getSupportedExtensions() order.  Chromium sorts its list alphabetically; so do we.
+_MODULES: tuple[str, ...] = (
+    "oes_element_index_uint",
+    "oes_standard_derivatives",
+    "webgl_lose_context",
+)
+
+
+def _load() -> dict[str, Extension]:
+    found: dict[str, Extension] = {}
+    for module_name in _MODULES:
+        module = importlib.import_module(f"{__name__}.{module_name}")
+        ext: Extension = module.EXTENSION
+        found[ext.name] = ext
+    return dict(sorted(found.items()))
+
+
+REGISTRY: dict[str, Extension] = _load()
+
+
+def extension_names() -> list[str]:
+    """Every extension pywebgl offers, in getSupportedExtensions() order."""
+    return list(REGISTRY)
+
+
+def lookup(name: str) -> Extension | None:
+    """The extension called ``name``, compared ASCII case-insensitively (WebGL 1.0 5.14.14)."""
+    folded = name.lower()
+    for ext_name, ext in REGISTRY.items():
+        if ext_name.lower() == folded:
+            return ext
+    return None
