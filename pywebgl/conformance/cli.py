@@ -56,6 +56,11 @@ def add_parser(subparsers: Any) -> None:
     p.add_argument("--baseline", type=Path, metavar="FILE",
                    help="results to compare with (default: Chromium's, conformance/expectations/)")
     p.add_argument("--list", action="store_true", help="print the selected pages and exit")
+    p.add_argument("--per-page", action="store_true",
+                   help="a row per page in the score table (default: a row per directory)")
+    p.add_argument("--score", type=Path, metavar="FILE",
+                   help="run nothing: score the results a --json FILE of an earlier run holds "
+                        "(--only and --per-page apply)")
     p.set_defaults(func=run)
 
 
@@ -97,6 +102,8 @@ class Progress:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.score is not None:
+        return _score_file(args)
     suite: Path = args.suite
     if not (suite / "00_test_list.txt").is_file():
         return _error(f"no Khronos WebGL suite at {suite} (pass --suite DIR: the suite's tests/)")
@@ -156,8 +163,26 @@ def run(args: argparse.Namespace) -> int:
     if json_out is not None:  # rewrite in test-list order (lines were streamed as pages ended)
         with open(args.json, "w", encoding="utf-8") as handle:
             handle.writelines(result.to_json() + "\n" for result in results)
-    groups, total = score(results, baseline)
-    print(format_table(groups, total))
+    groups, total = score(results, baseline, depth=0 if args.per_page else 2)
+    print(format_table(groups, total, "page" if args.per_page else "directory"))
     print(f"{len(results)} pages in {time.monotonic() - started:.0f} s with {args.jobs} job(s)"
           + ("" if baseline else f"; no baseline at {baseline_file}"))
+    return 0
+
+
+def _score_file(args: argparse.Namespace) -> int:
+    """``--score FILE``: the table for the results of an earlier ``--json`` run."""
+    try:
+        results = list(read_results(args.score).values())
+    except OSError as exc:
+        return _error(f"cannot read {args.score}: {exc.strerror}")
+    except (ValueError, KeyError, TypeError) as exc:
+        return _error(f"{args.score} is not a results file ({type(exc).__name__}: {exc})")
+    if args.only:
+        prefixes = [prefix.lstrip("./") for prefix in args.only]
+        results = [r for r in results if any(r.path.startswith(p) for p in prefixes)]
+    baseline_file = args.baseline or EXPECTATIONS / f"chromium-{args.version}.jsonl"
+    baseline = read_results(baseline_file) if baseline_file.is_file() else None
+    groups, total = score(results, baseline, depth=0 if args.per_page else 2)
+    print(format_table(groups, total, "page" if args.per_page else "directory"))
     return 0

@@ -10,7 +10,9 @@ from pywebgl.conformance.results import PageResult
 
 def group_of(path: str, depth: int = 2) -> str:
     """The directory a page is summarised under: `conformance/glsl/functions/x.html` →
-    `conformance/glsl` at depth 2."""
+    `conformance/glsl` at depth 2; depth 0 keeps the page itself (a row per page)."""
+    if depth <= 0:
+        return path
     parts = path.split("/")[:-1]
     return "/".join(parts[:depth]) or "."
 
@@ -60,16 +62,17 @@ def score(results: Iterable[PageResult], baseline: dict[str, PageResult] | None 
     return groups, total
 
 
-def format_table(groups: dict[str, Score], total: Score) -> str:
-    """A plain-text table: one row per directory, then the total."""
-    header = (f"{'directory':<34} {'pages':>5} {'complete':>8} {'timeout':>7} {'passed':>8}"
+def format_table(groups: dict[str, Score], total: Score, label: str = "directory") -> str:
+    """A plain-text table: one row per group (directory, or page), then the total."""
+    width = max([34, *(len(name) for name in groups)])
+    header = (f"{label:<{width}} {'pages':>5} {'complete':>8} {'timeout':>7} {'passed':>8}"
               f" {'failed':>7} {'chromium':>8} {'% of chromium':>13}")
     rows = [header, "-" * len(header)]
 
     def row(name: str, s: Score) -> str:
         share = "-" if s.of_baseline is None else f"{100 * s.of_baseline:.1f} %"
         chromium = str(s.baseline_passed) if s.baseline_pages else "-"
-        return (f"{name:<34} {s.pages:>5} {s.complete:>8} {s.timeouts:>7} {s.passed:>8}"
+        return (f"{name:<{width}} {s.pages:>5} {s.complete:>8} {s.timeouts:>7} {s.passed:>8}"
                 f" {s.failed:>7} {chromium:>8} {share:>13}")
 
     rows.extend(row(name, groups[name]) for name in sorted(groups))
