@@ -62,7 +62,7 @@ def _table() -> dict[int, Callable[[Any], Any]]:
         E.BLEND_EQUATION_ALPHA: lambda c: fx(c).blend_equation[1],
         E.COLOR_CLEAR_VALUE: lambda c: _f32(*c._clear_values.color),
         E.COLOR_WRITEMASK: lambda c: list(fx(c).color_mask),
-        E.COMPRESSED_TEXTURE_FORMATS: lambda c: np.zeros(0, dtype=np.uint32),
+        E.COMPRESSED_TEXTURE_FORMATS: lambda c: c._compressed_formats_enabled(),
         E.CULL_FACE: lambda c: fx(c).cull_face_enabled,
         E.CULL_FACE_MODE: lambda c: fx(c).cull_face,
         E.CURRENT_PROGRAM: lambda c: c._program.current,

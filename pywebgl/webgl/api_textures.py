@@ -15,6 +15,7 @@ from pywebgl import limits
 from pywebgl.webgl import enums as E
 from pywebgl.webgl import formats as F
 from pywebgl.webgl import validate as V
+from pywebgl.webgl.api_compressed import compressed_format
 from pywebgl.webgl.objects import TextureLevel, WebGLTexture
 
 _PIXEL_STORE_BOOLS = {
@@ -392,24 +393,6 @@ class TextureAPI:
         self._flush_renderer()  # written in place: deferred draws must see the old texels
         lv.data[y : y + h, x : x + w] = data
 
-    # -- compressed textures (no compressed format is supported: WebGL 1.0 section 5.14.8) ----
-    def compressedTexImage2D(self: Any, target: int, level: int, internalformat: int,
-                             width: int, height: int, border: int, data: Any) -> None:  # fmt: skip
-        self._compressed("compressedTexImage2D", target, data)
-
-    def compressedTexSubImage2D(self: Any, target: int, level: int, xoffset: int, yoffset: int,
-                                width: int, height: int, format: int,  # noqa: A002
-                                data: Any) -> None:  # fmt: skip
-        self._compressed("compressedTexSubImage2D", target, data)
-
-    def _compressed(self: Any, fn: str, target: Any, data: Any) -> None:
-        if not isinstance(data, (np.ndarray, bytes, bytearray, memoryview)):
-            raise TypeError(f"{fn}: data must be an ArrayBufferView")
-        if self._image_target(target, fn) is None:
-            return
-        # COMPRESSED_TEXTURE_FORMATS is empty: every internalformat is unknown.
-        self._error(E.INVALID_ENUM, f"{fn}: no compressed texture formats are supported")
-
     # -- copies from the framebuffer -------------------------------------------------------
     def _read_framebuffer_rect(
         self: Any, x: int, y: int, w: int, h: int, fn: str
@@ -493,6 +476,9 @@ class TextureAPI:
         if lv is None:
             self._error(E.INVALID_OPERATION, "copyTexSubImage2D: level not defined")
             return
+        if compressed_format(lv.internal_format) is not None:  # ES 2.0.25 section 3.7.3
+            self._error(E.INVALID_OPERATION, "copyTexSubImage2D: compressed level")
+            return
         if w < 0 or h < 0 or xo < 0 or yo < 0 or xo + w > lv.width or yo + h > lv.height:
             self._error(E.INVALID_VALUE, "copyTexSubImage2D: rectangle outside the level")
             return
@@ -524,6 +510,9 @@ class TextureAPI:
             return
         if not (V.is_pot(base.width) and V.is_pot(base.height)):
             self._error(E.INVALID_OPERATION, "generateMipmap: NPOT level 0")  # WebGL 5.14.8
+            return
+        if compressed_format(base.internal_format) is not None:  # ES 2.0.25 section 3.7.11
+            self._error(E.INVALID_OPERATION, "generateMipmap: compressed level 0")
             return
         if tex._target == E.TEXTURE_CUBE_MAP:
             for face in tex._faces:  # ES 2.0.25 section 3.7.11: must be cube complete

@@ -34,6 +34,7 @@ from pywebgl import limits
 from pywebgl.renderer import FixedFunctionState, Renderer, RenderTarget
 from pywebgl.webgl import enums as E
 from pywebgl.webgl.api_buffers import BufferAPI
+from pywebgl.webgl.api_compressed import CompressedTextureAPI
 from pywebgl.webgl.api_draw import DrawAPI
 from pywebgl.webgl.api_framebuffers import FramebufferAPI
 from pywebgl.webgl.api_parameters import ParameterAPI
@@ -95,6 +96,7 @@ class WebGLRenderingContext(
     StateAPI,
     BufferAPI,
     TextureAPI,
+    CompressedTextureAPI,
     FramebufferAPI,
     ProgramAPI,
     DrawAPI,

@@ -1,0 +1,154 @@
+"""compressedTexImage2D and compressedTexSubImage2D (WebGL 1.0 section 5.14.8; the
+compressed texture extensions: WEBGL_compressed_texture_s3tc, _s3tc_srgb, _etc1, _etc and
+EXT_texture_compression_rgtc).
+
+A format is usable once its extension is enabled (else INVALID_ENUM, and
+``getParameter(COMPRESSED_TEXTURE_FORMATS)`` lists only enabled formats).  The data must hold
+exactly the bytes the format's blocks give for width x height (INVALID_VALUE).  Dimensions
+follow each extension: S3TC, S3TC sRGB and RGTC need the implied base level
+(``size << level``) to be a multiple of the 4x4 block (INVALID_OPERATION), while ETC1 and
+ETC2/EAC take any size.  A sub-image must lie inside the level (INVALID_VALUE), have the
+level's format (INVALID_OPERATION), start on a block boundary and be whole blocks unless it
+reaches the level's edge (INVALID_OPERATION); ETC1 has no sub-image updates at all
+(OES_compressed_ETC1_RGB8_texture: INVALID_OPERATION).
+
+The upload is decoded at once (``pywebgl.webgl.compressed``) and the level keeps the decoded
+texels: ``TextureLevel.type`` is UNSIGNED_BYTE for formats decoding to uint8 RGBA and FLOAT
+for those decoding to float32 RGBA (signed RGTC, EAC R11/RG11), the storage kind a sampler
+reads.  texImage2D/texSubImage2D/copyTexSubImage2D and generateMipmap reject compressed
+levels (api_textures.py)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from pywebgl import limits
+from pywebgl.webgl import compressed as C
+from pywebgl.webgl import enums as E
+from pywebgl.webgl import validate as V
+from pywebgl.webgl.objects import TextureLevel
+
+# Extensions whose compressedTexImage2D needs block-aligned implied base dimensions
+# (conformance s3tc-and-rgtc / ext-texture-compression-rgtc: "the width/height of the implied
+# base level must be a multiple of the block size").
+_ALIGNED_BASE = frozenset(
+    {"WEBGL_compressed_texture_s3tc", "WEBGL_compressed_texture_s3tc_srgb",
+     "EXT_texture_compression_rgtc", "EXT_texture_compression_bptc"}
+)  # fmt: skip
+# OES_compressed_ETC1_RGB8_texture: "CompressedTexSubImage2D ... INVALID_OPERATION"
+_NO_SUB_IMAGE = frozenset({"WEBGL_compressed_texture_etc1"})
+
+
+def compressed_format(internal_format: int) -> C.CompressedFormat | None:
+    """The compressed format a level was uploaded with, None for an uncompressed level."""
+    return C.FORMATS.get(internal_format)
+
+
+def _view_bytes(data: Any, fn: str) -> np.ndarray:
+    """An ArrayBufferView's bytes (any element type: the data is raw blocks)."""
+    if isinstance(data, np.ndarray):
+        return np.frombuffer(np.ascontiguousarray(data).tobytes(), dtype=np.uint8)
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        return np.frombuffer(bytes(data), dtype=np.uint8)
+    raise TypeError(f"{fn}: data must be an ArrayBufferView")
+
+
+def _level_bytes(fmt: C.CompressedFormat, width: int, height: int) -> int:
+    return width * height * 4 * (4 if fmt.kind == "float32" else 1)
+
+
+class CompressedTextureAPI:
+    def _compressed_format(self: Any, internalformat: int, fn: str) -> C.CompressedFormat | None:
+        fmt = C.FORMATS.get(internalformat)
+        if fmt is None or not self._extension_enabled(fmt.extension):
+            self._error(E.INVALID_ENUM, f"{fn}: compressed format not enabled")
+            return None
+        return fmt
+
+    def compressedTexImage2D(self: Any, target: int, level: int, internalformat: int,
+                             width: int, height: int, border: int, data: Any) -> None:  # fmt: skip
+        fn = "compressedTexImage2D"
+        raw = _view_bytes(data, fn)
+        lvl, ifmt = V.to_int(level), V.to_int(internalformat)
+        w, h, b = V.to_int(width), V.to_int(height), V.to_int(border)
+        found = self._image_target(target, fn)
+        if found is None:
+            return
+        t, tex = found
+        fmt = self._compressed_format(ifmt, fn)
+        if fmt is None or not self._check_level_size(t, lvl, w, h, fn):
+            return
+        if b != 0:
+            self._error(E.INVALID_VALUE, f"{fn}: border must be 0")
+            return
+        if raw.size != C.byte_length(fmt, w, h):
+            self._error(E.INVALID_VALUE, f"{fn}: data size does not match the dimensions")
+            return
+        if fmt.extension in _ALIGNED_BASE and (
+            (w << lvl) % fmt.block_width or (h << lvl) % fmt.block_height
+        ):
+            self._error(E.INVALID_OPERATION, f"{fn}: base level not a multiple of the block")
+            return
+        old = tex._level(t, lvl)
+        if not self._storage.allows(_level_bytes(fmt, w, h),
+                                    int(old.data.nbytes) if old is not None else 0):
+            self._error(E.OUT_OF_MEMORY, f"{fn}: out of texture memory")
+            return
+        texels = C.decode(ifmt, raw, w, h)
+        gl_type = E.FLOAT if fmt.kind == "float32" else E.UNSIGNED_BYTE
+        self._flush_renderer()  # deferred draws may sample the old image
+        tex._faces[tex._face_index(t)][lvl] = TextureLevel(w, h, ifmt, gl_type, texels)
+
+    def compressedTexSubImage2D(self: Any, target: int, level: int, xoffset: int, yoffset: int,
+                                width: int, height: int, format: int,  # noqa: A002
+                                data: Any) -> None:  # fmt: skip
+        fn = "compressedTexSubImage2D"
+        raw = _view_bytes(data, fn)
+        lvl, x, y = V.to_int(level), V.to_int(xoffset), V.to_int(yoffset)
+        w, h, f = V.to_int(width), V.to_int(height), V.to_int(format)
+        found = self._image_target(target, fn)
+        if found is None:
+            return
+        t, tex = found
+        fmt = self._compressed_format(f, fn)
+        if fmt is None:
+            return
+        if lvl < 0 or lvl > V.max_level(_max_size(t)):
+            self._error(E.INVALID_VALUE, f"{fn}: level")
+            return
+        if w < 0 or h < 0 or x < 0 or y < 0:
+            self._error(E.INVALID_VALUE, f"{fn}: negative offset or size")
+            return
+        lv = tex._level(t, lvl)
+        if lv is None:
+            self._error(E.INVALID_OPERATION, f"{fn}: level not defined")
+            return
+        if x + w > lv.width or y + h > lv.height:
+            self._error(E.INVALID_VALUE, f"{fn}: rectangle outside the level")
+            return
+        if lv.internal_format != f:
+            self._error(E.INVALID_OPERATION, f"{fn}: format differs from the level's")
+            return
+        if fmt.extension in _NO_SUB_IMAGE:
+            self._error(E.INVALID_OPERATION, f"{fn}: {fmt.name} has no sub-image updates")
+            return
+        bw, bh = fmt.block_width, fmt.block_height
+        if x % bw or y % bh or (w % bw and x + w != lv.width) or (h % bh and y + h != lv.height):
+            self._error(E.INVALID_OPERATION, f"{fn}: rectangle not aligned to the blocks")
+            return
+        if raw.size != C.byte_length(fmt, w, h):
+            self._error(E.INVALID_VALUE, f"{fn}: data size does not match the dimensions")
+            return
+        texels = C.decode(f, raw, w, h)
+        self._flush_renderer()  # written in place: deferred draws must see the old texels
+        lv.data[y : y + h, x : x + w] = texels
+
+    def _compressed_formats_enabled(self: Any) -> np.ndarray:
+        """getParameter(COMPRESSED_TEXTURE_FORMATS): a Uint32Array of the enabled formats."""
+        return np.array(C.enabled_formats(self._extension_enabled), dtype=np.uint32)
+
+
+def _max_size(target: int) -> int:
+    return limits.MAX_TEXTURE_SIZE if target == E.TEXTURE_2D else limits.MAX_CUBE_MAP_TEXTURE_SIZE
