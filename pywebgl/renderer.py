@@ -25,7 +25,9 @@ Storage conventions (owned by the API layer, written in place by the renderer):
 * colour images: ``uint8 (h, w, 4)`` RGBA, row 0 = bottom row (GL window coordinates), so
   ``readPixels`` is a slice.  Texture levels use the same layout (row 0 = t near 0, i.e. the
   first row uploaded), with every format expanded to RGBA at upload (LUMINANCE -> (L, L, L, 1),
-  ALPHA -> (0, 0, 0, A), packed 565/4444/5551 widened to 8 bits).
+  ALPHA -> (0, 0, 0, A), packed 565/4444/5551 widened to 8 bits).  Extension formats have
+  their own storage (``TEXTURE_STORAGE``): float32 RGBA for FLOAT / HALF_FLOAT_OES, sRGB bytes
+  for SRGB_EXT / SRGB_ALPHA_EXT, float32 (h, w) depth (+ uint8 stencil) for depth textures.
 * depth: ``float32 (h, w)`` window z in [0, 1]; the renderer quantises written values per
   target kind, as Chromium (ANGLE on SwiftShader) behaves: ``depth_bits == 16``
   (DEPTH_COMPONENT16) is a unorm16 buffer, rint(float32(z) * 65535) half to even, polygon
@@ -113,9 +115,10 @@ class FixedFunctionState:
 class TextureSnapshot:
     """One texture unit binding as the sampler needs it (ES 2.0.25 section 3.7).
 
-    ``levels[face][level]`` is a uint8 (h, w, 4) image; 2D textures have one face, cube maps
-    six in the order +X, -X, +Y, -Y, +Z, -Z.  ``complete`` already folds in the WebGL rules
-    (NPOT needs CLAMP_TO_EDGE and a non-mipmap min filter; cube faces square and matching);
+    ``levels[face][level]`` is one image stored as ``storage`` says (``TEXTURE_STORAGE``);
+    2D textures have one face, cube maps six in the order +X, -X, +Y, -Y, +Z, -Z.
+    ``complete`` already folds in the WebGL rules (NPOT needs CLAMP_TO_EDGE and a non-mipmap
+    min filter; cube faces square and matching; float filtering needs its _linear extension);
     an incomplete texture samples as (0, 0, 0, 1).
     """
 
@@ -130,6 +133,19 @@ class TextureSnapshot:
     # the software renderer reuses its sampler across draws; the API layer must change it
     # whenever the texture changes.
     cache_key: Hashable | None = None
+    # How the level images are stored (TEXTURE_STORAGE); the sampler converts on fetch.
+    storage: str = "rgba8"
+    # EXT_texture_filter_anisotropic: TEXTURE_MAX_ANISOTROPY_EXT (1.0 = isotropic filtering)
+    max_anisotropy: float = 1.0
+
+
+#: TextureSnapshot.storage -> what each level image of that storage is:
+#: "rgba8": uint8 (h, w, 4) unorm RGBA (UNSIGNED_BYTE and the packed types, expanded);
+#: "srgb8": uint8 (h, w, 4) sRGB-encoded RGB + linear alpha (EXT_sRGB), decoded to linear
+#: before filtering (EXT_sRGB spec, 3.7.14); "float": float32 (h, w, 4) (OES_texture_float,
+#: OES_texture_half_float already rounded to binary16), sampled unclamped; "depth": float32
+#: (h, w) depth in [0, 1] (WEBGL_depth_texture), sampled as (d, d, d, 1).
+TEXTURE_STORAGE = ("rgba8", "srgb8", "float", "depth")
 
 
 @dataclass

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import copy
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -247,10 +247,7 @@ class InsightRenderer:
 
     def _copy_texture(self, snap: TextureSnapshot) -> TextureSnapshot:
         levels = [[self._copies.get(level) for level in face] for face in snap.levels]
-        return TextureSnapshot(
-            snap.target, levels, snap.min_filter, snap.mag_filter, snap.wrap_s, snap.wrap_t,
-            snap.complete, snap.cache_key,
-        )  # fmt: skip
+        return replace(snap, levels=levels)
 
     def _program_label(self, call: DrawCall) -> str:
         program = None

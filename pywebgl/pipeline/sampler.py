@@ -78,6 +78,7 @@ from pywebgl.pipeline.gl import (  # the pipeline's enum table (it never imports
     LINEAR,
     LINEAR_MIPMAP_LINEAR,
     LINEAR_MIPMAP_NEAREST,
+    MIRROR_CLAMP_TO_EDGE_EXT,
     MIRRORED_REPEAT,
     NEAREST_MIPMAP_LINEAR,
     NEAREST_MIPMAP_NEAREST,
@@ -149,7 +150,8 @@ def _valid_levels(snapshot: TextureSnapshot, faces: int) -> int:
         if len(shapes) != 1:
             break
         shape = shapes.pop()
-        if len(shape) != 3 or shape[2] != 4 or shape[0] < 1 or shape[1] < 1:
+        depth = len(shape) == 2  # "depth" storage: (h, w)
+        if not (depth or (len(shape) == 3 and shape[2] == 4)) or shape[0] < 1 or shape[1] < 1:
             break
         usable += 1
     return usable
@@ -175,8 +177,13 @@ class TextureSampler:
         usable = _valid_levels(snapshot, self.faces) if snapshot.complete else 0
         self.complete = usable > 0
         self.num_levels = (usable if self.mipmapped else 1) if self.complete else 0
+        # EXT_texture_filter_anisotropic (anisotropic.py): > 1 takes up to that many taps
+        self.max_anisotropy = float(getattr(snapshot, "max_anisotropy", 1.0))
+        self.anisotropic = self.max_anisotropy > 1.0
         # Whether lambda can change the result at all (else: level 0 with the common filter).
-        self.needs_lambda = self.mipmapped or self.min_filter != self.mag_filter
+        self.needs_lambda = (
+            self.mipmapped or self.min_filter != self.mag_filter or self.anisotropic
+        )
         self.c = (
             0.5
             if LOD_MODEL == "spec"
@@ -193,8 +200,16 @@ class TextureSampler:
             from pywebgl.pipeline.compiled_sampler import build
 
             build()
-        # the compiled filter covers 2D textures (cube maps: NumPy); built on first use
-        self.compiled = bool(compiled) and not self.cube
+        # the compiled filter covers 2D RGBA8 textures with the core wrap modes and isotropic
+        # filtering; everything else (cube maps, float / sRGB / depth storage, anisotropy,
+        # MIRROR_CLAMP_TO_EDGE_EXT) is filtered here in NumPy.  Built on first use.
+        self.compiled = (
+            bool(compiled)
+            and not self.cube
+            and getattr(snapshot, "storage", "rgba8") == "rgba8"
+            and not self.anisotropic
+            and MIRROR_CLAMP_TO_EDGE_EXT not in (self.wrap_s, self.wrap_t)
+        )
         self._fast: Filter2D | None = None
 
     @property
@@ -252,7 +267,7 @@ class TextureSampler:
             return self.sample(coords, bias=bias)
         ddx = np.asarray(ddx, dtype=F32)
         ddy = np.asarray(ddy, dtype=F32)
-        if self.cube or ddx.shape[0] * 4 != n or ddy.shape[0] * 4 != n:
+        if self.cube or self.anisotropic or ddx.shape[0] * 4 != n or ddy.shape[0] * 4 != n:
             return self.sample(coords, ddx=ddx.repeat(4, axis=0), ddy=ddy.repeat(4, axis=0),
                                bias=bias)  # fmt: skip
         coords = coords.reshape(n, -1)
@@ -285,6 +300,10 @@ class TextureSampler:
             s, t = coords[:, 0], coords[:, 1]
             if want_derivs:
                 derivs = (ddx[:, 0], ddx[:, 1], ddy[:, 0], ddy[:, 1])
+        if self.anisotropic and derivs is not None and not quad:
+            from pywebgl.pipeline.anisotropic import sample_anisotropic
+
+            return sample_anisotropic(self, coords, ddx, ddy, derivs, bias)
 
         if not self.needs_lambda:
             return self._filter(0, self.mag_linear, s, t, face)
@@ -467,7 +486,8 @@ class TextureSampler:
             if base is not None:
                 idx += base
             texel = _fetch(tex, idx).astype(F32)  # exact; a same-type multiply is faster
-            texel *= _INV255
+            if not tx.is_float:
+                texel *= _INV255
             return texel
         u = s
         u *= wf
@@ -489,8 +509,9 @@ class TextureSampler:
         one = F32(1.0)
         a1 = one - alpha
         b1 = one - beta
-        a1 *= _INV255
-        alpha *= _INV255
+        if not tx.is_float:
+            a1 *= _INV255
+            alpha *= _INV255
         # weights (1-a)(1-b), a(1-b), (1-a)b, ab (each a float32 product, as listed)
         return _weighted_taps(
             tex,
@@ -532,8 +553,9 @@ class TextureSampler:
         j1 = j0 + 1
         a1 = one - alpha
         b1 = one - beta
-        a1 *= _INV255
-        alpha *= _INV255
+        if not tx.is_float:
+            a1 *= _INV255
+            alpha *= _INV255
         w00 = a1 * b1
         w10 = alpha * b1
         a1 *= beta
@@ -635,7 +657,7 @@ def _cube_taps(
     out_i = ic != i
     out_j = jc != j
     idx = base + jc * n + ic
-    texel = np.take(tex, idx).view(np.uint8).astype(F32)
+    texel = _values(np.take(tex, idx)).astype(F32)
     seam = np.flatnonzero(out_i | out_j)
     if seam.size == 0:
         return texel
@@ -650,7 +672,7 @@ def _cube_taps(
         ne = _sub_n(nsz, e)
         nf, ni, nj = _cube_seam(f[e], i[seam][e], j[seam][e], ne, oi[e])
         idx_e = lb[e] + nf * (ne * ne) + nj * ne + ni
-        texel[seam[e]] = np.take(tex, idx_e).view(np.uint8).reshape(-1, 4)
+        texel[seam[e]] = _values(np.take(tex, idx_e)).reshape(-1, 4)
     # both outside: mean of the corner texel (already fetched) and its two neighbours
     c = np.flatnonzero(~edge)
     if c.size:
@@ -659,8 +681,8 @@ def _cube_taps(
         acc = texel[seam[c]].copy()
         for ii, jj, oo in ((i[seam][c], jcc, True), (icc, j[seam][c], False)):
             nf, ni, nj = _cube_seam(fc, ii, jj, nc, np.full(c.size, oo))
-            acc += np.take(tex, lb[c] + nf * (nc * nc) + nj * nc + ni).view(np.uint8).reshape(-1, 4)
-        texel[seam[c]] = _corner_mean(acc)
+            acc += _values(np.take(tex, lb[c] + nf * (nc * nc) + nj * nc + ni)).reshape(-1, 4)
+        texel[seam[c]] = _corner_mean(acc) if tex.dtype == np.uint32 else acc / F32(3.0)
     return texel.reshape(-1)
 
 
@@ -687,8 +709,14 @@ def _same(a: np.ndarray) -> np.ndarray:
     return a
 
 
+def _values(taken: np.ndarray) -> np.ndarray:
+    """Fetched texels (``Texels.texels`` elements) as their flat (4m,) channel values: bytes
+    of RGBA8 storage (0..255), or float32 of the converted storages (``texels.py``)."""
+    return taken.view(np.uint8 if taken.dtype == np.uint32 else F32)
+
+
 def _fetch(tex: np.ndarray, idx: np.ndarray) -> np.ndarray:
-    return tex.take(idx).view(np.uint8).reshape(-1, 4)
+    return _values(tex.take(idx)).reshape(-1, 4)
 
 
 def _weighted_taps(tex: np.ndarray, idxs: tuple, weights: tuple) -> np.ndarray:
@@ -703,11 +731,11 @@ def _weighted_taps(tex: np.ndarray, idxs: tuple, weights: tuple) -> np.ndarray:
     m = weights[0][0].shape[0]
     # uint8 -> float32 is exact, so converting before the float32 multiply gives the same
     # products as a mixed-type multiply, and a same-type inner loop is ~1.5x faster.
-    out = tex.take(idxs[0]).view(np.uint8).astype(F32)  # (the method: no Python wrapper)
+    out = _values(tex.take(idxs[0])).astype(F32)  # (the method: no Python wrapper)
     out *= _per_channel(*weights[0])
     tmp = np.empty_like(out)
     for idx, (wa, wb) in zip(idxs[1:], weights[1:], strict=True):
-        tmp[...] = tex.take(idx).view(np.uint8)
+        tmp[...] = _values(tex.take(idx))
         tmp *= _per_channel(wa, wb)
         out += tmp
     return out.reshape(m, 4)
@@ -753,6 +781,10 @@ def _wrap_coord(s: np.ndarray, mode: int, size: np.float32 | np.ndarray) -> np.n
         m = s - F32(2.0) * np.floor(s * F32(0.5))  # in [0, 2]
         m -= F32(1.0)
         s = F32(1.0) - np.abs(m)
+    elif mode == MIRROR_CLAMP_TO_EDGE_EXT:
+        # EXT_texture_mirror_clamp_to_edge: mirror once about 0, then clamp to the edge
+        # texels (|u| then CLAMP_TO_EDGE equals the spec's mirror(floor(u)) on the indices)
+        s = np.abs(s)
     lo = F32(0.5) / size
     r = np.fmax(s, lo)
     return np.fmin(r, F32(1.0) - lo, out=r)

@@ -1044,6 +1044,8 @@ def _identity_key(snap: TextureSnapshot) -> tuple | None:
     img = levels[0][0]
     if not (isinstance(img, np.ndarray) and img.dtype == np.uint8 and img.flags.c_contiguous):
         return None
+    if snap.storage != "rgba8" or snap.max_anisotropy != 1.0:
+        return None  # sRGB is decoded into a copy (texels.py); anisotropy is in no key
     return (
         "identity",
         snap.target,

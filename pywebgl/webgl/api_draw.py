@@ -22,6 +22,7 @@ from pywebgl.renderer import (
 )
 from pywebgl.webgl import enums as E
 from pywebgl.webgl import formats as F
+from pywebgl.webgl import texel_formats as TF
 from pywebgl.webgl import validate as V
 from pywebgl.webgl.api_programs import SAMPLER_TYPES
 from pywebgl.webgl.context_loss import is_lost, timeout_handler
@@ -35,9 +36,13 @@ _READ_TYPES = frozenset({E.UNSIGNED_BYTE, *F.PACKED_TYPES})  # FLOAT needs an ex
 _MAX_READ_BYTES = 1 << 31
 
 
-def texture_snapshot(tex: WebGLTexture | None, sampler_type: int) -> TextureSnapshot:
+def texture_snapshot(
+    tex: WebGLTexture | None, sampler_type: int, ctx: Any = None
+) -> TextureSnapshot:
     """What a sampler reads from one unit: an incomplete (or absent) texture samples as
-    (0, 0, 0, 1) (ES 2.0.25 section 3.8.2)."""
+    (0, 0, 0, 1) (ES 2.0.25 section 3.8.2).  ``ctx``: the context whose enabled extensions
+    decide whether float textures may be filtered (OES_texture_float_linear and the half
+    pair: without it, LINEAR filtering makes a float texture incomplete)."""
     target = E.TEXTURE_2D if sampler_type == E.SAMPLER_2D else E.TEXTURE_CUBE_MAP
     if tex is None:
         return TextureSnapshot(target, [], E.NEAREST, E.NEAREST, E.REPEAT, E.REPEAT, False)
@@ -49,9 +54,19 @@ def texture_snapshot(tex: WebGLTexture | None, sampler_type: int) -> TextureSnap
             chain.append(face[k].data)
             k += 1
         levels.append(chain)
+    base = tex._faces[0].get(0) if tex._faces else None
+    storage = "rgba8" if base is None else TF.storage_kind(base.internal_format, base.type)
+    complete = V.texture_complete(tex)
+    if complete and storage == "float":
+        ext = TF.LINEAR_EXTENSIONS[base.type]
+        linear = tex._mag_filter == E.LINEAR or tex._min_filter not in (
+            E.NEAREST, E.NEAREST_MIPMAP_NEAREST
+        )  # OES_texture_float_linear: anything but these filters
+        complete = not linear or (ctx is not None and ctx._extension_enabled(ext))
+    aniso = min(float(tex._max_anisotropy), TF.MAX_ANISOTROPY)
     return TextureSnapshot(
         target, levels, tex._min_filter, tex._mag_filter, tex._wrap_s, tex._wrap_t,
-        V.texture_complete(tex),
+        complete, storage=storage, max_anisotropy=aniso,
     )  # fmt: skip
 
 
@@ -227,7 +242,7 @@ class DrawAPI:
                     return None
                 key = (unit, slot.gl_type)
                 if key not in cache:
-                    cache[key] = texture_snapshot(tex, slot.gl_type)
+                    cache[key] = texture_snapshot(tex, slot.gl_type, self)
                 snaps.append(cache[key])
             out[slot.base_name] = snaps
         return out

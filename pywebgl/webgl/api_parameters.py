@@ -12,6 +12,7 @@ import numpy as np
 
 from pywebgl import limits
 from pywebgl.webgl import enums as E
+from pywebgl.webgl import texel_formats as TF
 from pywebgl.webgl import validate as V
 
 
@@ -145,6 +146,8 @@ class ParameterAPI:
             and self._extension_enabled("OES_standard_derivatives")
         ):
             return self._hints.fragment_shader_derivative
+        if p == TF.MAX_TEXTURE_MAX_ANISOTROPY_EXT and self._extension_enabled(TF.ANISOTROPIC):
+            return TF.MAX_ANISOTROPY
         getter = PARAMETERS.get(p)
         if getter is None:
             self._error(E.INVALID_ENUM, f"getParameter: unknown pname {E.enum_name(p)}")

@@ -14,6 +14,7 @@ import numpy as np
 from pywebgl import limits
 from pywebgl.webgl import enums as E
 from pywebgl.webgl import formats as F
+from pywebgl.webgl import texel_formats as TF
 from pywebgl.webgl import validate as V
 from pywebgl.webgl.objects import TextureLevel, WebGLTexture
 
@@ -109,6 +110,8 @@ class TextureAPI:
 
     def _tex_parameter(self: Any, target: Any, pname: Any, param: Any, fn: str) -> None:
         p = V.to_int(pname, "pname")
+        if TF.tex_parameter_extension(self, target, p, param, fn):
+            return
         if isinstance(param, (float, np.floating)) and (
             not math.isfinite(param) or float(param) != int(param)
         ):
@@ -118,11 +121,12 @@ class TextureAPI:
         tex = self._texture_for_target(target, fn)
         if tex is None:
             return
+        wraps = TF.wrap_modes(self)
         allowed = {
             E.TEXTURE_MIN_FILTER: V.MIN_FILTERS,
             E.TEXTURE_MAG_FILTER: V.MAG_FILTERS,
-            E.TEXTURE_WRAP_S: V.WRAP_MODES,
-            E.TEXTURE_WRAP_T: V.WRAP_MODES,
+            E.TEXTURE_WRAP_S: wraps,
+            E.TEXTURE_WRAP_T: wraps,
         }.get(p)
         if allowed is None:
             self._error(E.INVALID_ENUM, f"{fn}: pname")
@@ -149,6 +153,8 @@ class TextureAPI:
         tex = self._texture_for_target(target, "getTexParameter")
         if tex is None:
             return None
+        if p == TF.TEXTURE_MAX_ANISOTROPY_EXT and self._extension_enabled(TF.ANISOTROPIC):
+            return float(tex._max_anisotropy)
         attr = {
             E.TEXTURE_MIN_FILTER: "_min_filter",
             E.TEXTURE_MAG_FILTER: "_mag_filter",
@@ -218,20 +224,23 @@ class TextureAPI:
         return True
 
     def _level_fits(self: Any, tex: WebGLTexture, target: int, level: int, w: int, h: int,
-                    fn: str) -> bool:
-        """Whether a w x h RGBA8 level fits the context's storage budget (memory.py), the
-        level it replaces given back; else OUT_OF_MEMORY."""
+                    fn: str, texel_bytes: int = 4) -> bool:
+        """Whether a w x h level (``texel_bytes`` per texel as stored) fits the context's
+        storage budget (memory.py), the level it replaces given back; else OUT_OF_MEMORY."""
         old = tex._level(target, level)
-        if self._storage.allows(w * h * 4, int(old.data.nbytes) if old is not None else 0):
+        if self._storage.allows(w * h * texel_bytes,
+                                int(old.data.nbytes) if old is not None else 0):
             return True
         self._error(E.OUT_OF_MEMORY, f"{fn}: out of texture memory")
         return False
 
     def _check_format_type(self: Any, fmt: int, gl_type: int, fn: str) -> bool:
-        if fmt not in F.FORMAT_COMPONENTS or gl_type not in F.TEXTURE_TYPES:
+        """ES 2.0.25 table 3.4, plus the pairs enabled extensions add (texel_formats.py)."""
+        err = TF.format_type_error(self, fmt, gl_type)
+        if err == E.INVALID_ENUM:
             self._error(E.INVALID_ENUM, f"{fn}: format/type")
             return False
-        if not F.format_type_valid(fmt, gl_type):
+        if err:
             self._error(E.INVALID_OPERATION, f"{fn}: format/type combination")
             return False
         return True
@@ -310,7 +319,7 @@ class TextureAPI:
         t, tex = found
         if not self._check_format_type(f, ty, "texImage2D"):
             return
-        if ifmt not in F.FORMAT_COMPONENTS:
+        if ifmt not in TF.texture_formats(self):
             self._error(E.INVALID_ENUM, "texImage2D: internalformat")
             return
         if not self._check_level_size(t, lvl, w, h, "texImage2D"):
@@ -321,9 +330,23 @@ class TextureAPI:
         if ifmt != f:
             self._error(E.INVALID_OPERATION, "texImage2D: internalformat != format")
             return
-        if not self._level_fits(tex, t, lvl, w, h, "texImage2D"):
+        if f in TF.DEPTH_FORMATS and (
+            t != E.TEXTURE_2D or lvl != 0 or pixels is not None or source is not None
+        ):  # WEBGL_depth_texture: 2D, level 0, null data only
+            self._error(E.INVALID_OPERATION, "texImage2D: depth textures are 2D, level 0, "
+                        "without data")  # fmt: skip
             return
-        if source is not None:
+        if not self._level_fits(tex, t, lvl, w, h, "texImage2D", TF.texel_bytes(f, ty)):
+            return
+        stencil = None
+        if TF.is_extension_format(f, ty):
+            if f in TF.DEPTH_FORMATS:
+                data, stencil = TF.empty_level(w, h, f, ty)
+            else:
+                data = TF.level_data(self, source, pixels, w, h, f, ty, "texImage2D")
+                if data is None:
+                    return
+        elif source is not None:
             data = self._source_pixels(source, f, ty)
         elif pixels is None:
             # WebGL: initialised to 0 (as this format stores 0); np.zeros leaves the pages
@@ -337,7 +360,7 @@ class TextureAPI:
             if data is None:
                 return
         self._flush_renderer()  # deferred draws may sample or render into the old image
-        tex._faces[tex._face_index(t)][lvl] = TextureLevel(w, h, f, ty, data)
+        tex._faces[tex._face_index(t)][lvl] = TextureLevel(w, h, f, ty, data, stencil)
 
     def texSubImage2D(self: Any, target: int, level: int, xoffset: int, yoffset: int,
                       *args: Any) -> None:  # fmt: skip
@@ -380,7 +403,17 @@ class TextureAPI:
         if f != lv.internal_format or ty != lv.type:  # WebGL 1.0 section 5.14.8
             self._error(E.INVALID_OPERATION, "texSubImage2D: format/type differ from the level")
             return
-        if source is not None:
+        if f in TF.DEPTH_FORMATS:  # WEBGL_depth_texture: only rendering fills them
+            self._error(E.INVALID_OPERATION, "texSubImage2D: depth texture")
+            return
+        if TF.is_extension_format(f, ty):
+            if source is None and pixels is None:
+                self._error(E.INVALID_VALUE, "texSubImage2D: no pixels")
+                return
+            data = TF.level_data(self, source, pixels, w, h, f, ty, "texSubImage2D")
+            if data is None:
+                return
+        elif source is not None:
             data = self._source_pixels(source, f, ty)
         elif pixels is None:
             self._error(E.INVALID_VALUE, "texSubImage2D: no pixels")
@@ -493,6 +526,9 @@ class TextureAPI:
         if lv is None:
             self._error(E.INVALID_OPERATION, "copyTexSubImage2D: level not defined")
             return
+        if lv.internal_format in TF.DEPTH_FORMATS:  # WEBGL_depth_texture
+            self._error(E.INVALID_OPERATION, "copyTexSubImage2D: depth texture")
+            return
         if w < 0 or h < 0 or xo < 0 or yo < 0 or xo + w > lv.width or yo + h > lv.height:
             self._error(E.INVALID_VALUE, "copyTexSubImage2D: rectangle outside the level")
             return
@@ -509,7 +545,10 @@ class TextureAPI:
         self._flush_renderer()
         # Texels whose source lies outside the framebuffer are left untouched (WebGL 1.0,
         # "Reading Pixels Outside the Framebuffer"); copyTexImage2D makes them 0.
-        inside = F.quantize_rgba(rgba[rows, cols], lv.internal_format, lv.type)
+        if TF.is_extension_format(lv.internal_format, lv.type):
+            inside = TF.from_framebuffer(rgba[rows, cols], lv.internal_format, lv.type)
+        else:
+            inside = F.quantize_rgba(rgba[rows, cols], lv.internal_format, lv.type)
         dest = lv.data[yo : yo + h, xo : xo + w]
         dest[rows, cols] = inside
 
@@ -524,6 +563,12 @@ class TextureAPI:
             return
         if not (V.is_pot(base.width) and V.is_pot(base.height)):
             self._error(E.INVALID_OPERATION, "generateMipmap: NPOT level 0")  # WebGL 5.14.8
+            return
+        kind = TF.storage_kind(base.internal_format, base.type)
+        if kind in ("depth", "srgb8") or (
+            kind == "float" and not self._extension_enabled(TF.LINEAR_EXTENSIONS[base.type])
+        ):  # WEBGL_depth_texture, EXT_sRGB (WebGL 1); float: only when filterable
+            self._error(E.INVALID_OPERATION, "generateMipmap: format cannot be mipmapped")
             return
         if tex._target == E.TEXTURE_CUBE_MAP:
             for face in tex._faces:  # ES 2.0.25 section 3.7.11: must be cube complete
@@ -549,8 +594,13 @@ class TextureAPI:
             level = 0
             while img.shape[0] > 1 or img.shape[1] > 1:
                 level += 1
-                # Chromium rounds each 2x2 average half to even (scene generate_mipmap)
-                data = F.quantize_rgba(_box_halve(img), lv0.internal_format, lv0.type)
+                if kind == "float":
+                    data = TF.box_halve_float(img)
+                    if lv0.type == TF.HALF_FLOAT_OES:
+                        data = TF.round_half(data)
+                else:
+                    # Chromium rounds each 2x2 average half to even (scene generate_mipmap)
+                    data = F.quantize_rgba(_box_halve(img), lv0.internal_format, lv0.type)
                 face[level] = TextureLevel(
                     data.shape[1], data.shape[0], lv0.internal_format, lv0.type, data
                 )

@@ -100,17 +100,19 @@ def encode_packed(rgba: np.ndarray, gl_type: int, truncate: bool = False) -> np.
 
 
 def components_to_rgba(comp: np.ndarray, fmt: int) -> np.ndarray:
-    """uint8 (h, w, c) in ``fmt`` -> RGBA (ES 2.0.25 table 3.12: L -> (L, L, L, 1), ...)."""
+    """(h, w, c) in ``fmt`` -> RGBA (ES 2.0.25 table 3.12: L -> (L, L, L, 1), ...): uint8
+    (1 = 255), or float32 for the float texel types (1 = 1.0)."""
     h, w = comp.shape[:2]
-    out = np.empty((h, w, 4), dtype=np.uint8)
+    out = np.empty((h, w, 4), dtype=comp.dtype)
+    one = 255 if comp.dtype == np.uint8 else 1.0
     if fmt == E.RGBA:
         out[:] = comp
     elif fmt == E.RGB:
         out[..., :3] = comp
-        out[..., 3] = 255
+        out[..., 3] = one
     elif fmt == E.LUMINANCE:
         out[..., :3] = comp[..., :1]
-        out[..., 3] = 255
+        out[..., 3] = one
     elif fmt == E.LUMINANCE_ALPHA:
         out[..., :3] = comp[..., :1]
         out[..., 3] = comp[..., 1]

@@ -51,13 +51,19 @@ class WebGLBuffer(WebGLObject):
 
 @dataclass
 class TextureLevel:
-    """One mip level of one face, expanded to RGBA at upload (see pywebgl.renderer)."""
+    """One mip level of one face, expanded to RGBA at upload (see pywebgl.renderer).
+
+    ``data`` by format/type (``storage_kind``): uint8 (h, w, 4) for UNSIGNED_BYTE, the packed
+    types and SRGB_EXT / SRGB_ALPHA_EXT (sRGB-encoded bytes); float32 (h, w, 4) for FLOAT and
+    HALF_FLOAT_OES (half values rounded to binary16); float32 (h, w) depth in [0, 1] for
+    DEPTH_COMPONENT / DEPTH_STENCIL, whose stencil is ``stencil`` uint8 (h, w)."""
 
     width: int
     height: int
-    internal_format: int  # ALPHA, LUMINANCE, LUMINANCE_ALPHA, RGB, RGBA
-    type: int  # UNSIGNED_BYTE or a packed 565/4444/5551 type
-    data: np.ndarray  # uint8 (height, width, 4), row 0 = first row uploaded
+    internal_format: int  # ALPHA, LUMINANCE, LUMINANCE_ALPHA, RGB, RGBA, or an extension's
+    type: int  # UNSIGNED_BYTE, a packed 565/4444/5551 type, or an extension's
+    data: np.ndarray  # row 0 = first row uploaded
+    stencil: np.ndarray | None = None  # uint8 (h, w) for DEPTH_STENCIL, else None
 
 
 CUBE_FACES = (
@@ -82,6 +88,7 @@ class WebGLTexture(WebGLObject):
         self._mag_filter = E.LINEAR
         self._wrap_s = E.REPEAT
         self._wrap_t = E.REPEAT
+        self._max_anisotropy = 1.0  # EXT_texture_filter_anisotropic
 
     def _set_target(self, target: int) -> None:
         self._target = target

@@ -56,8 +56,17 @@ class ExtensionObject:
 
 # getSupportedExtensions() order.  Chromium sorts its list alphabetically; so do we.
 _MODULES: tuple[str, ...] = (
+    "ext_shader_texture_lod",
+    "ext_srgb",
+    "ext_texture_filter_anisotropic",
+    "ext_texture_mirror_clamp_to_edge",
     "oes_element_index_uint",
     "oes_standard_derivatives",
+    "oes_texture_float",
+    "oes_texture_float_linear",
+    "oes_texture_half_float",
+    "oes_texture_half_float_linear",
+    "webgl_depth_texture",
     "webgl_lose_context",
 )
 
