@@ -16,7 +16,9 @@ argument against vector ones themselves).  Stage restrictions (section 8.7):
 * ``texture2D``/``texture2DProj``/``textureCube`` with a ``bias`` argument: fragment only;
 * ``texture2DLod``/``texture2DProjLod``/``textureCubeLod``: vertex only;
 * ``dFdx``/``dFdy``/``fwidth``: fragment only, and only with ``#extension
-  GL_OES_standard_derivatives`` enabled (OES_standard_derivatives spec).
+  GL_OES_standard_derivatives`` enabled (OES_standard_derivatives spec);
+* ``texture2DLodEXT``/``texture2DProjLodEXT``/``textureCubeLodEXT`` and the ``*GradEXT``
+  forms: fragment only, with ``#extension GL_EXT_shader_texture_lod`` (its spec).
 
 ``needs_quads`` marks the entries that need screen-space derivatives of their arguments (the
 derivative functions and the implicit-LOD texture lookups of fragment shaders); the compiler
@@ -30,12 +32,15 @@ from dataclasses import dataclass
 __all__ = [
     "BUILTIN_FUNCTIONS",
     "DERIVATIVES_EXTENSION",
+    "EXTENSION_FUNCTIONS",
+    "TEXTURE_LOD_EXTENSION",
     "BuiltinSignature",
     "is_builtin",
     "lookup",
 ]
 
 DERIVATIVES_EXTENSION = "GL_OES_standard_derivatives"
+TEXTURE_LOD_EXTENSION = "GL_EXT_shader_texture_lod"
 
 BOTH = frozenset({"vertex", "fragment"})
 VERTEX = frozenset({"vertex"})
@@ -177,8 +182,37 @@ def _build() -> dict[str, tuple[BuiltinSignature, ...]]:
 
 BUILTIN_FUNCTIONS: dict[str, tuple[BuiltinSignature, ...]] = _build()
 
+
+def _build_extension_functions() -> dict[str, tuple[BuiltinSignature, ...]]:
+    """Built-ins extensions add beyond section 8; each names its extension, which the
+    shader must enable with ``#extension``."""
+    s2, sc = "sampler2D", "samplerCube"
+    ext, frag = TEXTURE_LOD_EXTENSION, FRAGMENT
+    # EXT_shader_texture_lod: explicit LOD and explicit gradients in fragment shaders.
+    entries = [
+        ("texture2DLodEXT", (s2, "vec2", "float"), "texture2DLod"),
+        ("texture2DProjLodEXT", (s2, "vec3", "float"), "texture2DProjLod"),
+        ("texture2DProjLodEXT", (s2, "vec4", "float"), "texture2DProjLod"),
+        ("textureCubeLodEXT", (sc, "vec3", "float"), "textureCubeLod"),
+        ("texture2DGradEXT", (s2, "vec2", "vec2", "vec2"), "texture2DGrad"),
+        ("texture2DProjGradEXT", (s2, "vec3", "vec2", "vec2"), "texture2DProjGrad"),
+        ("texture2DProjGradEXT", (s2, "vec4", "vec2", "vec2"), "texture2DProjGrad"),
+        ("textureCubeGradEXT", (sc, "vec3", "vec3", "vec3"), "textureCubeGrad"),
+    ]
+    table: dict[str, list[BuiltinSignature]] = {}
+    for name, params, runtime in entries:
+        sig = BuiltinSignature(name, params, "vec4", runtime, frag, ext)
+        table.setdefault(name, []).append(sig)
+    return {name: tuple(sigs) for name, sigs in table.items()}
+
+
+EXTENSION_FUNCTIONS: dict[str, tuple[BuiltinSignature, ...]] = _build_extension_functions()
+
 _BY_PARAMS: dict[tuple[str, tuple[str, ...]], BuiltinSignature] = {
-    (s.name, s.params): s for sigs in BUILTIN_FUNCTIONS.values() for s in sigs
+    (s.name, s.params): s
+    for table in (BUILTIN_FUNCTIONS, EXTENSION_FUNCTIONS)
+    for sigs in table.values()
+    for s in sigs
 }
 
 
@@ -192,5 +226,5 @@ def lookup(name: str, arg_types: tuple[str, ...]) -> BuiltinSignature | None:
 
 
 def is_builtin(name: str) -> bool:
-    """True if ``name`` is a built-in function name (any overload)."""
-    return name in BUILTIN_FUNCTIONS
+    """True if ``name`` is a built-in function name (any overload, extensions' included)."""
+    return name in BUILTIN_FUNCTIONS or name in EXTENSION_FUNCTIONS

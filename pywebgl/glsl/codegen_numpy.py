@@ -864,7 +864,7 @@ class Emitter:
             if sig.name.startswith("texture"):
                 q = "_Q" if self.stage == "fragment" else "False"
                 kw = f", quads={q}" if sig.needs_quads else ""
-                if len(args) > 2:  # coordinate and bias/lod may differ in lane count
+                if len(args) == 3:  # coordinate and bias/lod may differ in lane count
                     return f"_tex(_rt.{sig.runtime}, {', '.join(args)}{kw})"
                 return f"_rt.{sig.runtime}({', '.join(args)}{kw})"
             return f"_rt.{sig.runtime}({', '.join(args)})"

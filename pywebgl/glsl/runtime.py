@@ -32,6 +32,9 @@ Exact signatures (``x``/``y``/``a`` ... are arrays as above)::
     texture2DProjLod(sampler, coord, lod)                         # coord vec3 or vec4
     textureCube(sampler, coord, bias=None, *, quads=False)
     textureCubeLod(sampler, coord, lod)
+    texture2DGrad(sampler, coord, dpdx, dpdy)                     # EXT_shader_texture_lod
+    texture2DProjGrad(sampler, coord, dpdx, dpdy)                 # coord vec3 or vec4
+    textureCubeGrad(sampler, coord, dpdx, dpdy)
 
 ``quads=True`` (fragment shaders whose lanes come in 2x2 quads) makes the implicit-LOD lookups
 pass the screen-space derivatives of the coordinate (``dfdx``/``dfdy``) to the sampler;
@@ -81,7 +84,8 @@ __all__ = [
     "lessThan", "lessThanEqual", "log", "log2", "matrixCompMult", "max_", "min_", "mix", "mod",
     "normalize", "not_", "notEqual", "pow_", "radians", "reflect", "refract", "sign", "sin",
     "smoothstep", "sqrt", "step", "tan", "texture2D", "texture2DLod", "texture2DProj",
-    "texture2DProjLod", "textureCube", "textureCubeLod",
+    "texture2DProjLod", "textureCube", "textureCubeLod", "texture2DGrad", "texture2DProjGrad",
+    "textureCubeGrad",
 ]  # fmt: skip
 
 F32 = np.float32
@@ -695,3 +699,27 @@ def textureCube(sampler: Any, coord: Any, bias: Any = None, *, quads: bool = Fal
 def textureCubeLod(sampler: Any, coord: Any, lod: Any) -> np.ndarray:
     c = _coords(coord)
     return sampler.sample(c, lod=_lanes(lod, c.shape[0]))
+
+
+def _grad(sampler: Any, c: np.ndarray, dpdx: Any, dpdy: Any) -> np.ndarray:
+    """A lookup with explicit gradients (EXT_shader_texture_lod): the sampler's level of
+    detail comes from ``dpdx`` / ``dpdy`` instead of the screen-space derivatives."""
+    dx, dy = _f(dpdx), _f(dpdy)
+    n = max(c.shape[0], dx.shape[0], dy.shape[0])
+    cols = c.shape[1]
+    c, dx, dy = (np.ascontiguousarray(np.broadcast_to(a, (n, cols))) for a in (c, dx, dy))
+    return sampler.sample(c, ddx=dx, ddy=dy)
+
+
+def texture2DGrad(sampler: Any, coord: Any, dpdx: Any, dpdy: Any) -> np.ndarray:
+    return _grad(sampler, _coords(coord), dpdx, dpdy)
+
+
+def texture2DProjGrad(sampler: Any, coord: Any, dpdx: Any, dpdy: Any) -> np.ndarray:
+    """The gradients are those of the projected coordinates, as given (GLSL 1.30
+    textureProjGrad, which EXT_shader_texture_lod follows)."""
+    return _grad(sampler, _project(coord), dpdx, dpdy)
+
+
+def textureCubeGrad(sampler: Any, coord: Any, dpdx: Any, dpdy: Any) -> np.ndarray:
+    return _grad(sampler, _coords(coord), dpdx, dpdy)
