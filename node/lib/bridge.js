@@ -6,7 +6,7 @@ const fs = require('fs')
 const os = require('os')
 const path = require('path')
 const childProcess = require('child_process')
-const { TABLE } = require('./idl')
+const { TABLE, EXT_TABLE } = require('./idl')
 const { classes, extensionClass, TOKEN } = require('./objects')
 
 const REPO_ROOT = path.resolve(__dirname, '..', '..')
@@ -95,7 +95,7 @@ class Bridge {
     }
     const hello = this._readReply()
     if (!hello || !hello.hello) throw new BridgeError('the Python bridge did not greet')
-    if (hello.hello.idl !== TABLE.sha256) {
+    if (hello.hello.idl !== TABLE.sha256 || hello.hello.ext !== EXT_TABLE.sha256) {
       throw new BridgeError('the Python pywebgl was generated from another IDL table')
     }
     process.on('exit', () => { if (!this.dead) this.send(false) })

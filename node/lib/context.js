@@ -5,12 +5,14 @@
 
 const C = require('./convert')
 const { TABLE, OVERLOADS } = require('./idl')
-const { classes, extensionClass, TOKEN, ID, CTX } = require('./objects')
+const { classes, TOKEN, ID } = require('./objects')
 const { decodeResult } = require('./results')
 const images = require('./images')
+const extensions = require('./extensions')
+const { objArg, bufferArg, viewArg, float32Arg, int32Arg, conversion, lostValue } = require('./arguments')
 
 const STATE = Symbol('pywebgl.state')
-const OP = { EXT_CALL: -5, READ_CANVAS: -7, RESIZE: -3, DESTROY: -4 }
+const OP = { READ_CANVAS: -7, RESIZE: -3, DESTROY: -4 }
 const CONTEXT_LOST_WEBGL = TABLE.constants.CONTEXT_LOST_WEBGL
 const MAX_BLOB = 2 ** 31 // no pywebgl buffer is larger: bigger data is OUT_OF_MEMORY
 const STACKGL = ['STACKGL_destroy_context', 'STACKGL_resize_drawingbuffer']
@@ -77,82 +79,7 @@ function state (self) {
   return s
 }
 
-// -- argument conversion snippets for generated methods -----------------------------------
-function objArg (v, Cls, nullable, what) {
-  if (v === null || v === undefined) {
-    if (nullable) return 'null'
-    throw new TypeError(`${what}: argument is not a ${Cls.name}`)
-  }
-  if (!(v instanceof Cls)) throw new TypeError(`${what}: argument is not a ${Cls.name}`)
-  return v[ID]
-}
-
-function bufferArg (s, v, nullable, what) {
-  if (v === null || v === undefined) {
-    if (nullable) return 'null'
-    throw new TypeError(`${what}: argument is not an ArrayBuffer or ArrayBufferView`)
-  }
-  const cls = C.bufferClass(v)
-  if (cls === null) throw new TypeError(`${what}: argument is not an ArrayBuffer or ArrayBufferView`)
-  const [bytes, kind] = C.bytesOf(v, cls)
-  return s.bridge.blob(bytes, kind)
-}
-
-function viewArg (s, v, nullable, what) {
-  if (v !== null && v !== undefined && !ArrayBuffer.isView(v)) {
-    throw new TypeError(`${what}: argument is not an ArrayBufferView`)
-  }
-  return bufferArg(s, v, nullable, what)
-}
-
-function float32Arg (s, v, what) {
-  const arr = C.list(v, Float32Array, C.floatElement, what)
-  return s.bridge.blob(new Uint8Array(arr.buffer, arr.byteOffset, arr.byteLength), 8)
-}
-
-function int32Arg (s, v, what) {
-  const arr = C.list(v, Int32Array, C.intElement, what)
-  return s.bridge.blob(new Uint8Array(arr.buffer, arr.byteOffset, arr.byteLength), 6)
-}
-
 const HELPERS = { C, objArg, bufferArg, viewArg, float32Arg, int32Arg, state, classes, TOKEN, ID }
-
-// The JavaScript expression converting argument `a` of type `ty` (inside a generated method)
-function conversion (ty, a, what) {
-  const idl = ty.idl
-  if (idl === 'Float32List') return `float32Arg(s, ${a}, ${what})`
-  if (idl === 'Int32List') return `int32Arg(s, ${a}, ${what})`
-  const nullable = !!ty.nullable
-  switch (ty.name) {
-    case 'unsigned long': return `C.ulong(${a})`
-    case 'long': return `C.long(${a})`
-    case 'long long': return `C.longlong(${a})`
-    case 'unrestricted float': return `C.float(${a})`
-    case 'boolean': return `(${a} ? 'true' : 'false')`
-    case 'DOMString': return `JSON.stringify(C.domString(${a}))`
-    case 'AllowSharedBufferSource': return `bufferArg(s, ${a}, ${nullable}, ${what})`
-    case 'ArrayBufferView': return `viewArg(s, ${a}, ${nullable}, ${what})`
-  }
-  if (classes[ty.name]) return `objArg(${a}, classes.${ty.name}, ${nullable}, ${what})`
-  throw new Error(`no conversion for IDL type ${JSON.stringify(ty)}`)
-}
-
-// What a method returns on a lost context (WebGL 1.0 section 5.15.2 and the
-// [WebGLHandlesContextLoss] methods)
-function lostValue (m) {
-  switch (m.name) {
-    case 'getAttribLocation': return -1
-    case 'checkFramebufferStatus': return TABLE.constants.FRAMEBUFFER_UNSUPPORTED
-  }
-  const r = m.returns
-  if (r.name === 'undefined') return undefined
-  if (r.nullable || r.name === 'any' || r.name === 'object') return null
-  switch (r.name) {
-    case 'boolean': return false
-    case 'unsigned long': case 'long': case 'long long': return 0
-  }
-  return null
-}
 
 const CREATES = new Set(['createBuffer', 'createFramebuffer', 'createProgram',
   'createRenderbuffer', 'createShader', 'createTexture'])
@@ -333,7 +260,10 @@ proto.getContextAttributes = function getContextAttributes () {
 
 proto.getSupportedExtensions = function getSupportedExtensions () {
   const s = state(this)
-  return s.lost ? null : s.extensionNames.concat(STACKGL)
+  if (s.lost) return null
+  // headless-gl's pair is answered here (resize and destroy are this object's own methods);
+  // a Python side that lists them too is not listed twice
+  return s.extensionNames.filter(n => !STACKGL.includes(n)).concat(STACKGL)
 }
 
 proto.getExtension = function getExtension (name) {
@@ -349,7 +279,7 @@ proto.getExtension = function getExtension (name) {
     ext = new STACKGLDestroyContext(this)
   } else {
     const d = s.call(`,${GET_EXTENSION},${JSON.stringify(key)}`, null)
-    if (d) ext = buildExtension(s, d, this)
+    if (d) ext = extensions.build(s, d, this)
   }
   if (ext) s.extensions.set(key, ext)
   return ext
@@ -360,26 +290,6 @@ class STACKGLResizeDrawingBuffer {
 }
 class STACKGLDestroyContext {
   constructor (gl) { this.destroy = gl.destroy.bind(gl) }
-}
-
-// An extension object: the Python object's constants, and its methods forwarded to it.
-function buildExtension (s, d, gl) {
-  const Cls = extensionClass(d.c)
-  const ext = Object.create(Cls.prototype)
-  ext[ID] = d.o
-  ext[CTX] = gl
-  Object.assign(ext, d.k)
-  const name = JSON.stringify(d.c)
-  for (const method of d.m) {
-    ext[method] = function (...args) {
-      // WEBGL_lose_context works on a lost context too (restoreContext); not once the
-      // Python side is gone or the context destroyed
-      if (s.bridge.dead || s.destroyed) return null
-      const wire = args.map(a => (a && a[ID] !== undefined) ? { o: a[ID] } : a)
-      return s.call(`,${OP.EXT_CALL},${name},${JSON.stringify(method)},${JSON.stringify(wire)}`, null)
-    }
-  }
-  return ext
 }
 
 // -- attributes and headless-gl's own methods ---------------------------------------------
@@ -443,6 +353,10 @@ proto._markRestored = function _markRestored () {
   if (!s.lost || s.destroyed || s.bridge.dead) return
   s.lost = false
   s.lostErrorPending = false
+  // Python forgot every extension object but WEBGL_lose_context's (context_loss.py): so do we
+  for (const key of [...s.extensions.keys()]) {
+    if (key !== 'webgl_lose_context' && !key.startsWith('stackgl_')) s.extensions.delete(key)
+  }
   dispatchContextEvent(s.canvas, 'webglcontextrestored', '')
 }
 

@@ -33,6 +33,14 @@ function longlong (v) {
   if (n < 0) n += TWO_64
   return n >= TWO_63 ? n - TWO_64 : n
 }
+// unsigned long long (WEBGL_multi_draw's list offsets): NaN/inf -> 0, truncate, modulo 2^64
+function ulonglong (v) {
+  let n = toNumber(v)
+  if (!Number.isFinite(n)) return 0
+  n = Math.trunc(n) % TWO_64
+  if (n < 0) n += TWO_64
+  return n === 0 ? 0 : n
+}
 // unrestricted float (GLfloat, GLclampf)
 function float (v) { return num(Math.fround(typeof v === 'number' ? v : toNumber(v))) }
 // DOMString: ToString (Symbol throws TypeError)
@@ -105,6 +113,7 @@ module.exports = {
   ulong,
   long,
   longlong,
+  ulonglong,
   float,
   domString,
   bufferClass,

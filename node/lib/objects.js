@@ -1,7 +1,8 @@
 'use strict'
-// The WebGL object interfaces (WebGLBuffer, ..., WebGLActiveInfo), built from the IDL table.
+// The WebGL object interfaces (WebGLBuffer, ..., WebGLActiveInfo), built from the IDL table,
+// and those the extensions add (WebGLVertexArrayObjectOES, WebGLTimerQueryEXT).
 
-const { TABLE } = require('./idl')
+const { TABLE, EXT_TABLE } = require('./idl')
 
 const TOKEN = Symbol('pywebgl.construct')
 const ID = Symbol('pywebgl.id')
@@ -22,7 +23,7 @@ const classes = { WebGLObject }
 
 function defineClass (name) {
   if (classes[name]) return classes[name]
-  const info = TABLE.objects[name]
+  const info = TABLE.objects[name] || EXT_TABLE.objects[name]
   const Parent = info && info.inherits ? defineClass(info.inherits) : null
   let cls
   if (Parent) {
@@ -55,6 +56,7 @@ function defineClass (name) {
 
 const VALUES = Symbol('pywebgl.values')
 for (const name of Object.keys(TABLE.objects)) defineClass(name)
+for (const name of Object.keys(EXT_TABLE.objects)) defineClass(name)
 
 // An object type Python hands out that the IDL table does not name (an extension's objects)
 function extensionClass (name) {

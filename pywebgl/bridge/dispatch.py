@@ -22,6 +22,7 @@ from typing import Any, TextIO
 import numpy as np
 
 from pywebgl.bridge import wire
+from pywebgl.bridge.ext_calls import OP_EXT_METHOD, ExtensionCalls
 from pywebgl.webgl import idl
 from pywebgl.webgl.canvas import Canvas
 from pywebgl.webgl.objects import WebGLActiveInfo, WebGLShaderPrecisionFormat
@@ -68,6 +69,8 @@ class Session:
         self.convert = [self._converter(op) for op in ops]
         self.names = [op.name for op in ops]
         self._noops: list[Callable[..., Any]] = [_noop] * len(ops)
+        self.ext_calls = ExtensionCalls(self)
+        self.ext_objects = set(self.ext_calls.table.objects)
 
     # -- handlers built from the IDL -----------------------------------------------------------
     def _converter(self, op: idl.Operation) -> Callable[..., Any] | None:
@@ -225,10 +228,15 @@ class Session:
             raise BridgeTypeError(f"{ext_name}.{method} is not a function")
         plain = [self.objects.get(a["o"]) if isinstance(a, dict) and "o" in a else a for a in args]
         result = fn(*plain)
+        self._after_extension_call()
+        return result
+
+    def _after_extension_call(self) -> None:
+        # a restore WEBGL_lose_context.restoreContext() requested happens once the call
+        # returns, as a browser's event loop would run it (see _create)
         canvas = self.canvases.get(self.current_id)
         if canvas is not None:
             canvas.process_pending_restore()
-        return result
 
     # -- a batch -------------------------------------------------------------------------------
     def run(self, calls: list[Any], blobs: list[Any], want_reply: bool) -> tuple[str, list[bytes]]:
@@ -259,6 +267,13 @@ class Session:
                         self._select(calls[i + 1])
                         bound, ctx, ctx_class = self._rebind()
                         i += 2
+                    elif code == OP_EXT_METHOD:  # [object id, method index, args...]
+                        k = 2 + self.ext_calls.arity[calls[i + 2]]
+                        args = calls[i + 1 : i + 1 + k]
+                        i += 1 + k
+                        result = self.ext_calls.call(args, blobs)
+                        self._after_extension_call()
+                        bound, ctx, ctx_class = self._rebind()
                     else:
                         k = OP_ARITY[code]
                         args = calls[i + 1 : i + 1 + k]
@@ -270,7 +285,8 @@ class Session:
             except Exception as exc:  # noqa: BLE001 - the bridge outlives any call
                 if i == start:  # the call itself could not be decoded
                     raise wire.WireError(f"bad call code {code!r} at {start}") from exc
-                result, thrown = self._failed(code, exc, i >= n)
+                name = self.ext_calls.name(calls[start + 2]) if code == OP_EXT_METHOD else None
+                result, thrown = self._failed(code, exc, i >= n, name)
         return self._reply(result if want_reply else None, thrown if want_reply else None)
 
     def _rebind(self) -> tuple[list[Callable[..., Any]], Any, type | None]:
@@ -283,8 +299,11 @@ class Session:
             return self._bind(self.current_id, ctx), ctx, type(ctx)
         return self._bound(self.current_id), ctx, type(ctx)
 
-    def _failed(self, code: int, exc: Exception, last: bool) -> tuple[None, list[str] | None]:
-        name = self.names[code] if 0 <= code < len(self.names) else f"bridge op {code}"
+    def _failed(
+        self, code: int, exc: Exception, last: bool, name: str | None = None
+    ) -> tuple[None, list[str] | None]:
+        if name is None:
+            name = self.names[code] if 0 <= code < len(self.names) else f"bridge op {code}"
         if last and isinstance(exc, TypeError):
             return None, ["TypeError", f"{name}: {exc}"]
         print(f"pywebgl.bridge: {name}: {type(exc).__name__}: {exc}", file=self.log, flush=True)
@@ -344,7 +363,7 @@ class Session:
         if isinstance(value, WebGLShaderPrecisionFormat):
             return {"spf": [value.rangeMin, value.rangeMax, value.precision]}
         cls_name = type(value).__name__
-        if cls_name in self.table.objects:
+        if cls_name in self.table.objects or cls_name in self.ext_objects:
             return {"o": self._object_id(value), "c": cls_name}
         return self._encode_extension(value, blobs)
 

@@ -60,7 +60,13 @@ def serve(request_path: str, reply_path: str, session: Session | None = None) ->
         reply_fd = os.open(reply_path, os.O_WRONLY)
         _grow_pipe(reply_fd)
         try:
-            hello = {"hello": {"protocol": PROTOCOL, "idl": session.table.sha256}}
+            hello = {
+                "hello": {
+                    "protocol": PROTOCOL,
+                    "idl": session.table.sha256,
+                    "ext": session.ext_calls.table.sha256,
+                }
+            }
             _write_all(reply_fd, wire.encode_reply(json.dumps(hello), []))
             while True:
                 header = requests.read(4)
