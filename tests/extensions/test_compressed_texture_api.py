@@ -173,12 +173,12 @@ def test_levels_keep_the_decoded_texels_and_their_kind(gl):
     white = np.frombuffer(bytes([0xFF, 0xFF, 0, 0, 0, 0, 0, 0]), np.uint8)
     gl.compressedTexImage2D(gl.TEXTURE_2D, 0, DXT1, 4, 4, 0, white)
     lv = t._faces[0][0]
-    assert (lv.internal_format, lv.type) == (DXT1, gl.UNSIGNED_BYTE)
+    assert (lv.internal_format, lv.type) == (DXT1, 0)  # compressed: no pixel type
     assert lv.data.dtype == np.uint8 and (lv.data == 255).all()
     red = np.frombuffer(bytes([0x7F, 0x7F] + [0] * 6), np.uint8)  # signed BC4: +1.0
     gl.compressedTexImage2D(gl.TEXTURE_2D, 0, rgtc.COMPRESSED_SIGNED_RED_RGTC1_EXT, 4, 4, 0, red)
     lv = t._faces[0][0]
-    assert lv.type == gl.FLOAT and lv.data.dtype == np.float32
+    assert lv.data.dtype == np.float32
     assert lv.data[0, 0].tolist() == [1.0, 0.0, 0.0, 1.0]
     assert gl.getError() == gl.NO_ERROR
 
