@@ -61,8 +61,15 @@ def field(word: np.ndarray, lsb: int, bits: int) -> np.ndarray:
 
 
 def lookup(palette: np.ndarray, index: np.ndarray) -> np.ndarray:
-    """palette (blocks, P, C), index (blocks, 16) -> (blocks, 16, C) texels."""
-    return np.take_along_axis(palette, index[:, :, None].astype(np.intp), axis=1)
+    """palette (blocks, P, ...) , index (blocks, 16) -> (blocks, 16, ...): entry
+    ``index[b, t]`` of block b's palette.  One flat gather (uint8 RGBA palettes are gathered
+    as packed uint32 texels)."""
+    n, p = palette.shape[:2]
+    rows = index.astype(np.intp) + (np.arange(n, dtype=np.intp) * p)[:, None]
+    if palette.dtype == np.uint8 and palette.shape[2:] == (4,):
+        packed = np.ascontiguousarray(palette).view(np.uint32).reshape(n * p)
+        return packed[rows].view(np.uint8).reshape(n, 16, 4)
+    return palette.reshape((n * p, *palette.shape[2:]))[rows]
 
 
 #: texel t = 4 * row + column of a block, as (row, column) arrays of 16

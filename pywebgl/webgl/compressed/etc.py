@@ -127,13 +127,14 @@ def etc2_rgb(word: np.ndarray, *, punch_through: bool = False) -> np.ndarray:
     overflow = (d2 < 0) | (d2 > 31)
     base1 = np.where(diff[:, None], _ext(d1, 5), ind1)
     base2 = np.where(diff[:, None], _ext(np.clip(d2, 0, 31), 5), ind2)
-    second = np.where(flip[:, None], ROWS[None, :] >= 2, COLUMNS[None, :] >= 2)
-    base = np.where(second[:, :, None], base2[:, None, :], base1[:, None, :])
-    table = np.where(second, field(word, 34, 3)[:, None], field(word, 37, 3)[:, None])
-    a = np.where(opaque[:, None], ETC1_MODIFIERS[table, 0], 0)
-    b = ETC1_MODIFIERS[table, 1]
-    modifier = np.choose(sel, [a, b, -a, -b])
-    rgb = np.clip(base + modifier[:, :, None], 0, 255)
+    # which sub-block each texel is in: the left/right halves, or top/bottom when flipped
+    second = np.where(flip[:, None], ROWS[None, :] >= 2, COLUMNS[None, :] >= 2).astype(np.intp)
+    base = lookup(np.stack([base1, base2], axis=1).astype(np.int16), second)
+    table = lookup(np.stack([field(word, 37, 3), field(word, 34, 3)], axis=1), second)
+    a = np.where(opaque[:, None], ETC1_MODIFIERS[table, 0], 0).astype(np.int16)
+    b = ETC1_MODIFIERS[table, 1].astype(np.int16)
+    rgb = base + np.choose(sel, [a, b, -a, -b])[:, :, None]
+    np.clip(rgb, 0, 255, out=rgb)
     t_mode = diff & overflow[:, 0]
     h_mode = diff & ~overflow[:, 0] & overflow[:, 1]
     planar = diff & ~overflow[:, 0] & ~overflow[:, 1] & overflow[:, 2]

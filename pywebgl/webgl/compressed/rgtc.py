@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pywebgl.webgl.compressed.blocks import assemble, split
+from pywebgl.webgl.compressed.blocks import assemble, lookup, split
 from pywebgl.webgl.compressed.s3tc import bc3_alpha, bc3_alpha_indices
 
 COMPRESSED_RED_RGTC1_EXT = 0x8DBB
@@ -31,8 +31,7 @@ def _signed_channel(blocks: np.ndarray, offset: int) -> np.ndarray:
     six = np.where(k == 6, -1.0, np.where(k == 7, 1.0, ((6 - k) * r0 + (k - 1) * r1) / 635.0))
     palette = np.where(raw0 > raw1, eight, six)
     palette[:, 0], palette[:, 1] = r0[:, 0] / 127.0, r1[:, 0] / 127.0
-    index = bc3_alpha_indices(blocks, offset)
-    return np.take_along_axis(palette, index, axis=1).astype(np.float32)
+    return lookup(palette.astype(np.float32), bc3_alpha_indices(blocks, offset))
 
 
 def decode_bc4(data: np.ndarray, width: int, height: int) -> np.ndarray:

@@ -51,7 +51,7 @@ def colour_block(blocks: np.ndarray, offset: int, *, punch_through: bool,
         palette[:, 3, 3] = np.where(four[:, 0], 255, 0)
     bits = le_bits(blocks, offset + 4, 4)
     index = (bits[:, None] >> (np.uint64(2) * np.arange(16, dtype=np.uint64))) & np.uint64(3)
-    return lookup(palette, index).astype(np.uint8)
+    return lookup(palette.astype(np.uint8), index)
 
 
 def bc2_alpha(blocks: np.ndarray) -> np.ndarray:
@@ -81,8 +81,7 @@ def bc3_alpha(blocks: np.ndarray, offset: int) -> np.ndarray:
     six = np.where(k == 6, 0, np.where(k == 7, 255, ((6 - k) * a0 + (k - 1) * a1 + 2) // 5))
     palette = np.where(a0 > a1, eight, six)
     palette[:, 0], palette[:, 1] = a0[:, 0], a1[:, 0]
-    index = bc3_alpha_indices(blocks, offset)
-    return np.take_along_axis(palette, index, axis=1).astype(np.uint8)
+    return lookup(palette.astype(np.uint8), bc3_alpha_indices(blocks, offset))
 
 
 def decode_bc1_rgb(data: np.ndarray, width: int, height: int) -> np.ndarray:
