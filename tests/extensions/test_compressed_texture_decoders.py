@@ -2,7 +2,9 @@
 
 Each block is built field by field from the Khronos Data Format Specification 1.3 layouts
 (sections 18-21) and its texels are the values the spec's formulas give, worked out by hand
-in the comments (not by running the decoder's own arithmetic)."""
+in the comments (not by running the decoder's own arithmetic).  Where the spec leaves the
+rounding of interpolated S3TC/RGTC values open, the values are truncated, as Chromium's
+decoder (ANGLE on SwiftShader) truncates them."""
 
 from __future__ import annotations
 
@@ -35,8 +37,9 @@ SEL = [0, 1, 2, 3, 3, 2, 1, 0, 0, 0, 0, 0, 1, 1, 1, 1]
 
 
 def test_bc1_four_colour_mode_interpolates_thirds():
-    # c0 > c1: colour 2 = round((2 c0 + c1) / 3), colour 3 = round((c0 + 2 c1) / 3)
-    palette = [(132, 130, 66), (8, 4, 8), (91, 88, 47), (49, 46, 27)]
+    # c0 > c1: colour 2 = (2 c0 + c1) / 3 = (90.7, 88, 46.7), colour 3 = (c0 + 2 c1) / 3 =
+    # (49.3, 46, 27.3), truncated
+    palette = [(132, 130, 66), (8, 4, 8), (90, 88, 46), (49, 46, 27)]
     for fmt in (s3tc.COMPRESSED_RGB_S3TC_DXT1_EXT, s3tc.COMPRESSED_RGBA_S3TC_DXT1_EXT):
         out = decode(fmt, bc1(BRIGHT, DARK, SEL)).reshape(16, 4)
         assert out.tolist() == [[*palette[s], 255] for s in SEL]
@@ -45,7 +48,7 @@ def test_bc1_four_colour_mode_interpolates_thirds():
 @pytest.mark.parametrize("c0, c1", [(DARK, BRIGHT), (BRIGHT, BRIGHT)])
 def test_bc1_three_colour_mode_black_is_transparent_only_in_rgba(c0, c1):
     e0 = (8, 4, 8) if c0 == DARK else (132, 130, 66)
-    mid = (70, 67, 37) if c0 == DARK else (132, 130, 66)  # round((c0 + c1) / 2)
+    mid = (70, 67, 37) if c0 == DARK else (132, 130, 66)  # (c0 + c1) / 2
     palette = [e0, (132, 130, 66), mid, (0, 0, 0)]
     rgb = decode(s3tc.COMPRESSED_RGB_S3TC_DXT1_EXT, bc1(c0, c1, SEL)).reshape(16, 4)
     rgba = decode(s3tc.COMPRESSED_RGBA_S3TC_DXT1_EXT, bc1(c0, c1, SEL)).reshape(16, 4)
@@ -63,7 +66,7 @@ def test_bc2_explicit_alpha_and_four_colour_block():
     alpha = struct.pack("<Q", sum(t << (4 * t) for t in range(16)))  # texel t: alpha t * 17
     # DARK <= BRIGHT would be BC1's three-colour mode; BC2 always has four colours
     out = decode(s3tc.COMPRESSED_RGBA_S3TC_DXT3_EXT, alpha + bc1(DARK, BRIGHT, SEL))
-    palette = [(8, 4, 8), (132, 130, 66), (49, 46, 27), (91, 88, 47)]
+    palette = [(8, 4, 8), (132, 130, 66), (49, 46, 27), (90, 88, 46)]
     assert out.reshape(16, 4).tolist() == [[*palette[s], 17 * t] for t, s in enumerate(SEL)]
 
 
@@ -77,8 +80,9 @@ RAMP = [t % 8 for t in range(16)]
 
 
 def test_bc3_alpha_eight_value_mode():
-    # a0 = 200 > a1 = 10: ((8 - k) a0 + (k - 1) a1) / 7 rounded: 173.3, 145.7, 118.6, 91.4, ...
-    values = [200, 10, 173, 146, 119, 91, 64, 37]
+    # a0 = 200 > a1 = 10: ((8 - k) a0 + (k - 1) a1) / 7 truncated: 172.9, 145.7, 118.6, 91.4,
+    # 64.3, 37.1
+    values = [200, 10, 172, 145, 118, 91, 64, 37]
     out = decode(s3tc.COMPRESSED_RGBA_S3TC_DXT5_EXT,
                  bc3_alpha(200, 10, RAMP) + bc1(BRIGHT, DARK, [0] * 16))  # fmt: skip
     assert out[..., 3].reshape(16).tolist() == [values[s] for s in RAMP]
@@ -86,8 +90,8 @@ def test_bc3_alpha_eight_value_mode():
 
 
 def test_bc3_alpha_six_value_mode_has_zero_and_one():
-    # a0 = 11 <= a1 = 200: ((6 - k) a0 + (k - 1) a1) / 5 rounded: 48.8, 86.6, 124.4, 162.2
-    values = [11, 200, 49, 87, 124, 162, 0, 255]
+    # a0 = 11 <= a1 = 200: ((6 - k) a0 + (k - 1) a1) / 5 truncated: 48.8, 86.6, 124.4, 162.2
+    values = [11, 200, 48, 86, 124, 162, 0, 255]
     out = decode(s3tc.COMPRESSED_RGBA_S3TC_DXT5_EXT,
                  bc3_alpha(11, 200, RAMP) + bc1(DARK, BRIGHT, [2] * 16))  # fmt: skip
     assert out[..., 3].reshape(16).tolist() == [values[s] for s in RAMP]
@@ -111,7 +115,7 @@ def test_srgb_s3tc_formats_keep_the_encoded_bytes():
 # -- RGTC --------------------------------------------------------------------------------------
 def test_bc4_unsigned_is_red_only():
     out = decode(rgtc.COMPRESSED_RED_RGTC1_EXT, bc3_alpha(11, 200, RAMP))
-    values = [11, 200, 49, 87, 124, 162, 0, 255]
+    values = [11, 200, 48, 86, 124, 162, 0, 255]
     assert out.dtype == np.uint8
     assert out.reshape(16, 4).tolist() == [[values[s], 0, 0, 255] for s in RAMP]
 
@@ -119,33 +123,35 @@ def test_bc4_unsigned_is_red_only():
 def test_bc5_unsigned_is_red_then_green():
     out = decode(rgtc.COMPRESSED_RED_GREEN_RGTC2_EXT,
                  bc3_alpha(200, 10, RAMP) + bc3_alpha(11, 200, RAMP[::-1]))  # fmt: skip
-    red = [200, 10, 173, 146, 119, 91, 64, 37]
-    green = [11, 200, 49, 87, 124, 162, 0, 255]
+    red = [200, 10, 172, 145, 118, 91, 64, 37]
+    green = [11, 200, 48, 86, 124, 162, 0, 255]
     assert out.reshape(16, 4).tolist() == [
         [red[r], green[g], 0, 255] for r, g in zip(RAMP, RAMP[::-1], strict=True)
     ]
 
 
-def test_bc4_signed_eight_value_mode_is_exact_fractions():
-    # r0 = 127 > r1 = -127: endpoints 1 and -1, between them (9 - 2k) / 7
+def test_bc4_signed_eight_value_mode():
+    # r0 = 127 > r1 = -127: endpoints 1 and -1; between them 127 (9 - 2k) / 7 = 90.7, 54.4,
+    # 18.1, -18.1, -54.4, -90.7, truncated towards zero, over 127
     out = decode(rgtc.COMPRESSED_SIGNED_RED_RGTC1_EXT, bc3_alpha(0x7F, 0x81, RAMP))
-    values = [1.0, -1.0, 5 / 7, 3 / 7, 1 / 7, -1 / 7, -3 / 7, -5 / 7]
+    values = [1.0, -1.0, 90 / 127, 54 / 127, 18 / 127, -18 / 127, -54 / 127, -90 / 127]
     assert out.dtype == np.float32
     assert out[..., 0].reshape(16).tolist() == [np.float32(values[s]) for s in RAMP]
     assert (out[..., 1:3] == 0).all() and (out[..., 3] == 1).all()
 
 
 def test_bc4_signed_six_value_mode_and_minus_128():
-    # r0 = -128 (read as -127) <= r1 = 127: -0.6, -0.2, 0.2, 0.6, then -1 and +1
+    # r0 = -128 (read as -127) <= r1 = 127: -76.2, -25.4, 25.4, 76.2 truncated towards zero,
+    # over 127, then -1 and +1
     out = decode(rgtc.COMPRESSED_SIGNED_RED_RGTC1_EXT, bc3_alpha(0x80, 0x7F, RAMP))
-    values = [-1.0, 1.0, -0.6, -0.2, 0.2, 0.6, -1.0, 1.0]
+    values = [-1.0, 1.0, -76 / 127, -25 / 127, 25 / 127, 76 / 127, -1.0, 1.0]
     assert out[..., 0].reshape(16).tolist() == [np.float32(values[s]) for s in RAMP]
 
 
 def test_bc5_signed_two_channels():
     out = decode(rgtc.COMPRESSED_SIGNED_RED_GREEN_RGTC2_EXT,
                  bc3_alpha(0x7F, 0x81, [0] * 16) + bc3_alpha(0x80, 0x7F, [3] * 16))  # fmt: skip
-    assert out.reshape(16, 4).tolist() == [[1.0, np.float32(-0.2), 0.0, 1.0]] * 16
+    assert out.reshape(16, 4).tolist() == [[1.0, np.float32(-25 / 127), 0.0, 1.0]] * 16
 
 
 # -- ETC1 / ETC2 -------------------------------------------------------------------------------

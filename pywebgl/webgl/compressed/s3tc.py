@@ -2,11 +2,12 @@
 holding sRGB-encoded colours, WEBGL_compressed_texture_s3tc_srgb (Khronos Data Format
 Specification 1.3, section 18 "S3TC Compressed Texture Image Formats").
 
-Colour endpoints are RGB565 widened to 8 bits by bit replication; the two interpolated
-colours are rounded to the nearest integer ((2 c0 + c1) / 3 and (c0 + c1) / 2 in BC1's
-three-colour mode), as the D3D functional specification and the conformance suite's
-reference decoder compute them.  The data format spec allows implementations to differ by a
-little in those rounded colours; the endpoints (selectors 0 and 1) are exact."""
+Colour endpoints are RGB565 widened to 8 bits by bit replication (exact, as the spec
+says).  The spec gives the interpolated colours as real numbers ((2 c0 + c1) / 3, and
+(c0 + c1) / 2 in BC1's three-colour mode) and leaves their rounding to 8 bits to the
+implementation; pywebgl truncates them, as Chromium (ANGLE on SwiftShader) does, so decoded
+texels equal Chromium's byte for byte (the conformance suite's reference decoder rounds and
+allows a difference of 9).  BC3 alpha interpolation truncates likewise."""
 
 from __future__ import annotations
 
@@ -44,8 +45,8 @@ def colour_block(blocks: np.ndarray, offset: int, *, punch_through: bool,
     n = blocks.shape[0]
     palette = np.empty((n, 4, 4), dtype=np.int64)
     palette[:, 0, :3], palette[:, 1, :3] = e0, e1
-    palette[:, 2, :3] = np.where(four, (2 * e0 + e1 + 1) // 3, (e0 + e1 + 1) // 2)
-    palette[:, 3, :3] = np.where(four, (e0 + 2 * e1 + 1) // 3, 0)
+    palette[:, 2, :3] = np.where(four, (2 * e0 + e1) // 3, (e0 + e1) // 2)
+    palette[:, 3, :3] = np.where(four, (e0 + 2 * e1) // 3, 0)
     palette[:, :, 3] = 255
     if punch_through:
         palette[:, 3, 3] = np.where(four[:, 0], 255, 0)
@@ -73,12 +74,12 @@ def bc3_alpha(blocks: np.ndarray, offset: int) -> np.ndarray:
     """A BC3 alpha block (also BC4 unsigned) at ``offset`` -> (n, 16) uint8 (DFS 18.3).
 
     a0 > a1: six values interpolated between them, ((8 - k) a0 + (k - 1) a1) / 7; else four
-    interpolated ((6 - k) a0 + (k - 1) a1) / 5 plus 0 and 255; each rounded to nearest."""
+    interpolated ((6 - k) a0 + (k - 1) a1) / 5 plus 0 and 255; each truncated."""
     a0 = blocks[:, offset].astype(np.int64)[:, None]
     a1 = blocks[:, offset + 1].astype(np.int64)[:, None]
     k = np.arange(8)[None, :]
-    eight = ((8 - k) * a0 + (k - 1) * a1 + 3) // 7
-    six = np.where(k == 6, 0, np.where(k == 7, 255, ((6 - k) * a0 + (k - 1) * a1 + 2) // 5))
+    eight = ((8 - k) * a0 + (k - 1) * a1) // 7
+    six = np.where(k == 6, 0, np.where(k == 7, 255, ((6 - k) * a0 + (k - 1) * a1) // 5))
     palette = np.where(a0 > a1, eight, six)
     palette[:, 0], palette[:, 1] = a0[:, 0], a1[:, 0]
     return lookup(palette.astype(np.uint8), bc3_alpha_indices(blocks, offset))
