@@ -141,17 +141,17 @@ def test_bc4_signed_eight_value_mode():
 
 
 def test_bc4_signed_six_value_mode_and_minus_128():
-    # r0 = -128 (read as -127) <= r1 = 127: -76.2, -25.4, 25.4, 76.2 truncated towards zero,
-    # over 127, then -1 and +1
+    # r0 = -128 <= r1 = 127: the endpoint -128 is -1.0, but between them -77, -26, 25, 76
+    # (((6 - k) (-128) + (k - 1) 127) / 5, truncated towards zero) over 127, then -1 and +1
     out = decode(rgtc.COMPRESSED_SIGNED_RED_RGTC1_EXT, bc3_alpha(0x80, 0x7F, RAMP))
-    values = [-1.0, 1.0, -76 / 127, -25 / 127, 25 / 127, 76 / 127, -1.0, 1.0]
+    values = [-1.0, 1.0, -77 / 127, -26 / 127, 25 / 127, 76 / 127, -1.0, 1.0]
     assert out[..., 0].reshape(16).tolist() == [np.float32(values[s]) for s in RAMP]
 
 
 def test_bc5_signed_two_channels():
     out = decode(rgtc.COMPRESSED_SIGNED_RED_GREEN_RGTC2_EXT,
                  bc3_alpha(0x7F, 0x81, [0] * 16) + bc3_alpha(0x80, 0x7F, [3] * 16))  # fmt: skip
-    assert out.reshape(16, 4).tolist() == [[1.0, np.float32(-25 / 127), 0.0, 1.0]] * 16
+    assert out.reshape(16, 4).tolist() == [[1.0, np.float32(-26 / 127), 0.0, 1.0]] * 16
 
 
 # -- ETC1 / ETC2 -------------------------------------------------------------------------------

@@ -3,11 +3,12 @@ Specification 1.3, section 19 "RGTC Compressed Texture Image Formats").
 
 A BC4 block is a BC3 alpha block holding red; BC5 is two of them, red then green.  Unsigned
 blocks decode to unorm8 (R, G or 0, 0, 255), interpolated values truncated as BC3 alpha's
-are.  Signed blocks hold two's-complement endpoints, -128 read as -127 (both are -1.0); the
-six or four values between them ((8 - k) red0 + (k - 1) red1) / 7, or / 5 with -1.0 and 1.0
-for codes 6 and 7 when red0 <= red1, DFS 19.2) are truncated towards zero to an integer and,
-like the endpoints, mapped to v / 127: the spec leaves the precision of interpolated values
-to the implementation, and this is what Chromium (ANGLE on SwiftShader) computes.  Signed
+are.  Signed blocks hold two's-complement endpoints; the six or four values between them
+(((8 - k) red0 + (k - 1) red1) / 7, or / 5 with -1.0 and 1.0 for codes 6 and 7 when
+red0 <= red1, DFS 19.2) are truncated towards zero to an integer and, like the endpoints,
+mapped to max(v, -127) / 127 (-128 is -1.0 too, but interpolates as -128): the spec leaves
+the precision of interpolated values to the implementation, and this is what Chromium (ANGLE
+on SwiftShader) computes.  Signed
 blocks decode to float32 (R, G or 0, 0, 1), the storage contract's kind for signed data."""
 
 from __future__ import annotations
@@ -30,15 +31,15 @@ def _towards_zero(num: np.ndarray, den: int) -> np.ndarray:
 
 def _signed_channel(blocks: np.ndarray, offset: int) -> np.ndarray:
     """A signed BC4 block at ``offset`` -> (n, 16) float32 in [-1, 1]."""
-    raw0 = blocks[:, offset].view(np.int8).astype(np.int64)[:, None]
-    raw1 = blocks[:, offset + 1].view(np.int8).astype(np.int64)[:, None]
-    r0, r1 = np.maximum(raw0, -127), np.maximum(raw1, -127)
+    r0 = blocks[:, offset].view(np.int8).astype(np.int64)[:, None]
+    r1 = blocks[:, offset + 1].view(np.int8).astype(np.int64)[:, None]
     k = np.arange(8)[None, :]
     eight = _towards_zero((8 - k) * r0 + (k - 1) * r1, 7)
     six = _towards_zero((6 - k) * r0 + (k - 1) * r1, 5)
     six = np.where(k == 6, -127, np.where(k == 7, 127, six))
-    palette = np.where(raw0 > raw1, eight, six) / 127.0
-    palette[:, 0], palette[:, 1] = r0[:, 0] / 127.0, r1[:, 0] / 127.0
+    palette = np.where(r0 > r1, eight, six)
+    palette[:, 0], palette[:, 1] = r0[:, 0], r1[:, 0]
+    palette = np.maximum(palette, -127) / 127.0  # -128 is -1.0 too
     return lookup(palette.astype(np.float32), bc3_alpha_indices(blocks, offset))
 
 

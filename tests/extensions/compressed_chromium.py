@@ -1,0 +1,117 @@
+"""Chromium's pixels for random blocks of every compressed format: what
+test_compressed_texture_chromium compares pywebgl with.
+
+For each format a 32x32 texture of seeded random blocks (so every mode of every format
+occurs) is drawn NEAREST over a 32x32 canvas with ``texture_draw.SAMPLE_FRAGMENT`` (signed
+formats scaled by 0.5 and offset by 0.5 to land in [0, 1]) and read back.  Record again
+(headless Chromium, ANGLE on SwiftShader, as ../shared/reference was made) with
+``python3 -m tests.extensions.compressed_chromium``."""
+
+from __future__ import annotations
+
+import base64
+from pathlib import Path
+
+import numpy as np
+
+from pywebgl.webgl import compressed as C
+
+from .texture_draw import SAMPLE_FRAGMENT, VERTEX
+
+SIZE = 32
+SEED = 20261225
+DATA = Path(__file__).parent / "data" / "compressed_chromium.npz"
+EXTENSIONS = sorted({f.extension for f in C.FORMATS.values()})
+CHROMIUM = "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--headless=new", "--no-sandbox", "--use-angle=swiftshader",
+                 "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist"]  # fmt: skip
+
+
+def formats() -> list[int]:
+    return sorted(C.FORMATS)
+
+
+def blocks(fmt: int) -> np.ndarray:
+    """The seeded random upload for ``fmt``."""
+    rng = np.random.default_rng([SEED, fmt])
+    return rng.integers(0, 256, C.byte_length(C.FORMATS[fmt], SIZE, SIZE), dtype=np.uint8)
+
+
+def scale_offset(fmt: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    if "SIGNED" in C.FORMATS[fmt].name:
+        return (0.5, 0.5, 0.5, 1.0), (0.5, 0.5, 0.5, 0.0)
+    return (1.0, 1.0, 1.0, 1.0), (0.0, 0.0, 0.0, 0.0)
+
+
+_PAGE_JS = r"""
+([vs, fs, exts, fmt, size, b64, scale, offset]) => {
+  const canvas = document.createElement("canvas");
+  canvas.width = size; canvas.height = size;
+  const gl = canvas.getContext("webgl", {antialias: false, preserveDrawingBuffer: true});
+  for (const e of exts) if (!gl.getExtension(e)) return "missing " + e;
+  const prog = gl.createProgram();
+  for (const [kind, src] of [[gl.VERTEX_SHADER, vs], [gl.FRAGMENT_SHADER, fs]]) {
+    const sh = gl.createShader(kind); gl.shaderSource(sh, src); gl.compileShader(sh);
+    gl.attachShader(prog, sh);
+  }
+  gl.bindAttribLocation(prog, 0, "pos"); gl.linkProgram(prog); gl.useProgram(prog);
+  gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer());
+  gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-1, -1, 1, -1, -1, 1, 1, 1]), gl.STATIC_DRAW);
+  gl.enableVertexAttribArray(0); gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
+  gl.uniform4fv(gl.getUniformLocation(prog, "scale"), scale);
+  gl.uniform4fv(gl.getUniformLocation(prog, "offset"), offset);
+  gl.bindTexture(gl.TEXTURE_2D, gl.createTexture());
+  for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER])
+    gl.texParameteri(gl.TEXTURE_2D, p, gl.NEAREST);
+  for (const p of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T])
+    gl.texParameteri(gl.TEXTURE_2D, p, gl.CLAMP_TO_EDGE);
+  const s = atob(b64); const data = new Uint8Array(s.length);
+  for (let i = 0; i < s.length; i++) data[i] = s.charCodeAt(i);
+  gl.compressedTexImage2D(gl.TEXTURE_2D, 0, fmt, size, size, 0, data);
+  gl.clearColor(0, 0, 0, 0); gl.clear(gl.COLOR_BUFFER_BIT);
+  gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
+  const err = gl.getError();
+  if (err) return "GL error " + err;
+  const px = new Uint8Array(size * size * 4);
+  gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  let out = ""; for (let i = 0; i < px.length; i++) out += String.fromCharCode(px[i]);
+  return btoa(out);
+}
+"""
+
+
+def chromium_pixels() -> dict[int, np.ndarray]:
+    """Draw every format in headless Chromium: {format: uint8 (SIZE, SIZE, 4), row 0 bottom}."""
+    from playwright.sync_api import sync_playwright
+
+    out = {}
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        page = browser.new_page()
+        for fmt in formats():
+            scale, offset = scale_offset(fmt)
+            b64 = base64.b64encode(blocks(fmt).tobytes()).decode()
+            reply = page.evaluate(_PAGE_JS, [VERTEX, SAMPLE_FRAGMENT, EXTENSIONS, fmt, SIZE, b64,
+                                             list(scale), list(offset)])  # fmt: skip
+            if len(reply) < 64:
+                raise RuntimeError(f"{C.FORMATS[fmt].name}: {reply}")
+            px = np.frombuffer(base64.b64decode(reply), np.uint8)
+            out[fmt] = px.reshape(SIZE, SIZE, 4).copy()
+        browser.close()
+    return out
+
+
+def load() -> dict[int, np.ndarray]:
+    with np.load(DATA) as z:
+        return {int(k, 16): z[k] for k in z.files}
+
+
+def main() -> None:
+    pixels = chromium_pixels()
+    DATA.parent.mkdir(exist_ok=True)
+    np.savez_compressed(DATA, **{hex(k): v for k, v in pixels.items()})
+    print(f"recorded {len(pixels)} formats into {DATA}")
+
+
+if __name__ == "__main__":
+    main()
