@@ -46,11 +46,12 @@ COMPRESSED_TYPE = 0  # TextureLevel.type of a compressed level
 
 
 def _view_bytes(data: Any, fn: str) -> np.ndarray:
-    """An ArrayBufferView's bytes (any element type: the data is raw blocks)."""
+    """An ArrayBufferView's bytes (any element type: the data is raw blocks), not copied:
+    they are decoded before the call returns."""
     if isinstance(data, np.ndarray):
-        return np.frombuffer(np.ascontiguousarray(data).tobytes(), dtype=np.uint8)
+        return np.ascontiguousarray(data).reshape(-1).view(np.uint8)
     if isinstance(data, (bytes, bytearray, memoryview)):
-        return np.frombuffer(bytes(data), dtype=np.uint8)
+        return np.frombuffer(memoryview(data).cast("B"), dtype=np.uint8)
     raise TypeError(f"{fn}: data must be an ArrayBufferView")
 
 

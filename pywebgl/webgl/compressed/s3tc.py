@@ -26,7 +26,7 @@ COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT = 0x8C4F
 
 
 def _rgb565(c: np.ndarray) -> np.ndarray:
-    """uint16 565 colours (as int64) -> (n, 3) 8-bit channels by bit replication."""
+    """uint16 565 colours (as int32) -> (n, 3) 8-bit channels by bit replication."""
     r, g, b = (c >> 11) & 31, (c >> 5) & 63, c & 31
     return np.stack([(r << 3) | (r >> 2), (g << 2) | (g >> 4), (b << 3) | (b >> 2)], axis=1)
 
@@ -38,12 +38,12 @@ def colour_block(blocks: np.ndarray, offset: int, *, punch_through: bool,
     c0 > c1 selects four colours; otherwise three plus black (DFS 18.1), transparent black
     when ``punch_through`` (BC1 RGBA).  BC2 and BC3 colour blocks always use four colours
     (``four_colour_only``, DFS 18.2/18.3)."""
-    c0 = le_bits(blocks, offset, 2).astype(np.int64)
-    c1 = le_bits(blocks, offset + 2, 2).astype(np.int64)
+    c0 = le_bits(blocks, offset, 2).astype(np.int32)
+    c1 = le_bits(blocks, offset + 2, 2).astype(np.int32)
     e0, e1 = _rgb565(c0), _rgb565(c1)
     four = ((c0 > c1) | four_colour_only)[:, None]
     n = blocks.shape[0]
-    palette = np.empty((n, 4, 4), dtype=np.int64)
+    palette = np.empty((n, 4, 4), dtype=np.int32)
     palette[:, 0, :3], palette[:, 1, :3] = e0, e1
     palette[:, 2, :3] = np.where(four, (2 * e0 + e1) // 3, (e0 + e1) // 2)
     palette[:, 3, :3] = np.where(four, (e0 + 2 * e1) // 3, 0)
@@ -75,9 +75,9 @@ def bc3_alpha(blocks: np.ndarray, offset: int) -> np.ndarray:
 
     a0 > a1: six values interpolated between them, ((8 - k) a0 + (k - 1) a1) / 7; else four
     interpolated ((6 - k) a0 + (k - 1) a1) / 5 plus 0 and 255; each truncated."""
-    a0 = blocks[:, offset].astype(np.int64)[:, None]
-    a1 = blocks[:, offset + 1].astype(np.int64)[:, None]
-    k = np.arange(8)[None, :]
+    a0 = blocks[:, offset].astype(np.int32)[:, None]
+    a1 = blocks[:, offset + 1].astype(np.int32)[:, None]
+    k = np.arange(8, dtype=np.int32)[None, :]
     eight = ((8 - k) * a0 + (k - 1) * a1) // 7
     six = np.where(k == 6, 0, np.where(k == 7, 255, ((6 - k) * a0 + (k - 1) * a1) // 5))
     palette = np.where(a0 > a1, eight, six)
