@@ -12,6 +12,7 @@ import numpy as np
 
 from pywebgl import limits
 from pywebgl.webgl import enums as E
+from pywebgl.webgl import texel_formats as TF
 from pywebgl.webgl import validate as V
 
 
@@ -62,7 +63,7 @@ def _table() -> dict[int, Callable[[Any], Any]]:
         E.BLEND_EQUATION_ALPHA: lambda c: fx(c).blend_equation[1],
         E.COLOR_CLEAR_VALUE: lambda c: _f32(*c._clear_values.color),
         E.COLOR_WRITEMASK: lambda c: list(fx(c).color_mask),
-        E.COMPRESSED_TEXTURE_FORMATS: lambda c: np.zeros(0, dtype=np.uint32),
+        E.COMPRESSED_TEXTURE_FORMATS: lambda c: c._compressed_formats_enabled(),
         E.CULL_FACE: lambda c: fx(c).cull_face_enabled,
         E.CULL_FACE_MODE: lambda c: fx(c).cull_face,
         E.CURRENT_PROGRAM: lambda c: c._program.current,
@@ -145,6 +146,8 @@ class ParameterAPI:
             and self._extension_enabled("OES_standard_derivatives")
         ):
             return self._hints.fragment_shader_derivative
+        if p == TF.MAX_TEXTURE_MAX_ANISOTROPY_EXT and self._extension_enabled(TF.ANISOTROPIC):
+            return TF.MAX_ANISOTROPY
         getter = PARAMETERS.get(p)
         if getter is None:
             self._error(E.INVALID_ENUM, f"getParameter: unknown pname {E.enum_name(p)}")
