@@ -123,6 +123,21 @@ for (const [name, overloads] of OVERLOADS) {
   if (overloads.length === 1) proto[name] = generate(overloads[0])
 }
 
+// KHR_parallel_shader_compile: COMPLETION_STATUS_KHR is true on a lost context (so a page
+// polling it never waits forever); every other lost answer is the generated one
+const COMPLETION_STATUS_KHR = 0x91B1
+for (const name of ['getShaderParameter', 'getProgramParameter']) {
+  const generated = proto[name]
+  proto[name] = {
+    [name]: function (object, pname) {
+      const r = generated.apply(this, arguments)
+      if (r === null && state(this).lost && C.ulong(pname) === COMPLETION_STATUS_KHR) return true
+      return r
+    }
+  }[name]
+  Object.defineProperty(proto[name], 'length', { value: 2 })
+}
+
 // -- overloads and hand-written methods ----------------------------------------------------
 function index (name, k) { return OVERLOADS.get(name)[k].index }
 const BUFFER_DATA_SIZE = index('bufferData', 0)

@@ -15,6 +15,11 @@ const OP_EXT_METHOD = -9
 const OP_EXT_CALL = -5 // by name, JSON arguments: members Python has beyond the table
 const EXT_STATE = Symbol('pywebgl.extension.context')
 const EXT_NAME = Symbol('pywebgl.extension.name')
+const OP_TASK_BOUNDARY = -10
+// Calls after which a timer query's result waits for the event loop to turn
+// (pywebgl/webgl/timer_queries.py): Python hears of the turn from the first call queued then
+const TASK_BOUNDARY = new Set(['EXT_disjoint_timer_query.endQueryEXT',
+  'EXT_disjoint_timer_query.queryCounterEXT'])
 // WEBGL_lose_context's calls change whether the context is lost, so they wait for Python, and
 // restoreContext works on a lost context (WebGL 1.0 section 5.15.2)
 const SYNC = new Set(['WEBGL_lose_context'])
@@ -27,8 +32,18 @@ function extState (self, name) {
   return s
 }
 
+function scheduleTaskBoundary (s) {
+  if (s.taskBoundaryScheduled) return
+  s.taskBoundaryScheduled = true
+  setImmediate(() => {
+    s.taskBoundaryScheduled = false
+    if (!s.lost && !s.bridge.dead) s.queue(`,${OP_TASK_BOUNDARY}`)
+  })
+}
+
 const HELPERS = {
   C,
+  scheduleTaskBoundary,
   objArg: A.objArg,
   bufferArg: A.bufferArg,
   viewArg: A.viewArg,
@@ -66,6 +81,7 @@ function generate (ext, m) {
   } else if (cls === 'undefined') {
     lines.push('if (s.lost) return')
     lines.push(`s.queue(${text})`)
+    if (TASK_BOUNDARY.has(`${ext}.${m.name}`)) lines.push('scheduleTaskBoundary(s)')
   } else {
     lines.push(`if (s.lost) return ${JSON.stringify(lost)}`)
     lines.push(`return s.call(${text}, ${JSON.stringify(lost)})`)

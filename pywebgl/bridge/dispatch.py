@@ -26,13 +26,16 @@ from pywebgl.bridge.ext_calls import OP_EXT_METHOD, ExtensionCalls
 from pywebgl.webgl import idl
 from pywebgl.webgl.canvas import Canvas
 from pywebgl.webgl.objects import WebGLActiveInfo, WebGLShaderPrecisionFormat
+from pywebgl.webgl.timer_queries import task_boundary
 
 # bridge operations (negative codes) and their argument counts
 OP_SELECT, OP_CREATE, OP_RESIZE, OP_DESTROY = -1, -2, -3, -4
 OP_EXT_CALL, OP_DECODE_IMAGE, OP_READ_CANVAS, OP_RELEASE = -5, -6, -7, -8
+OP_TASK_BOUNDARY = -10  # the Node event loop turned (timer query results become available)
 OP_ARITY = {
     OP_SELECT: 1, OP_CREATE: 4, OP_RESIZE: 2, OP_DESTROY: 0,
     OP_EXT_CALL: 3, OP_DECODE_IMAGE: 1, OP_READ_CANVAS: 0, OP_RELEASE: 1,
+    OP_TASK_BOUNDARY: 0,
 }  # fmt: skip
 
 _BUFFER_TYPES = {"AllowSharedBufferSource", "BufferSource", "ArrayBufferView"}
@@ -208,6 +211,11 @@ class Session:
                 return None
             rgba = canvas.to_array()
             return wire.Pixels(rgba, {"w": rgba.shape[1], "h": rgba.shape[0]})
+        if code == OP_TASK_BOUNDARY:
+            ctx = self.contexts.get(ctx_id)
+            if ctx is not None:
+                task_boundary(ctx)
+            return None
         if code == OP_RELEASE:
             for oid in args[0]:
                 obj = self.objects.pop(oid, None)

@@ -25,7 +25,14 @@ from .interface import CompiledShader, LinkResult
 from .link import link_program
 from .tokens import Diagnostic
 
-__all__ = ["compile_shader", "link_program", "clear_caches", "CompiledShader", "LinkResult"]
+__all__ = [
+    "compile_shader",
+    "link_program",
+    "clear_caches",
+    "translated_source",
+    "CompiledShader",
+    "LinkResult",
+]
 
 _CACHE: dict[tuple, CompiledShader] = {}
 _RECURSION_LIMIT = 20000
@@ -37,6 +44,16 @@ def clear_caches() -> None:
 
     _CACHE.clear()
     codegen_numpy._CACHE.clear()
+
+
+def translated_source(compiled: CompiledShader | None) -> str:
+    """The NumPy source the compiler generated for a compiled shader (WEBGL_debug_shaders'
+    "translated source"), or "" when it did not compile."""
+    code = getattr(getattr(compiled, "unit", None), "code", None)
+    if compiled is None or not compiled.ok or code is None:
+        return ""
+    return (f"# pywebgl: GLSL ES 1.00 {compiled.stage} shader as Python over NumPy "
+            f"(pywebgl/glsl/codegen_numpy.py)\n{code.source}")  # fmt: skip
 
 
 def compile_shader(source: str, stage: str, extensions: frozenset[str] = frozenset()

@@ -145,6 +145,10 @@ class ParameterAPI:
             and self._extension_enabled("OES_standard_derivatives")
         ):
             return self._hints.fragment_shader_derivative
+        for ext in self._extension_objects.values():  # pnames an enabled extension adds
+            added = getattr(ext, "_parameters", None)
+            if added and p in added:
+                return added[p](self)
         getter = PARAMETERS.get(p)
         if getter is None:
             self._error(E.INVALID_ENUM, f"getParameter: unknown pname {E.enum_name(p)}")

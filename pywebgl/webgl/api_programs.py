@@ -29,6 +29,10 @@ from pywebgl.webgl.objects import (
     WebGLUniformLocation,
 )
 
+# KHR_parallel_shader_compile: compiles and links are synchronous here, so once the extension
+# is enabled the status is always true (extensions/khr_parallel_shader_compile.py)
+COMPLETION_STATUS_KHR = 0x91B1
+
 # gl type -> (shape, dtype) of one element
 UNIFORM_LAYOUT: dict[int, tuple[tuple[int, ...], str]] = {
     gl: (shape, dtype) for gl, shape, dtype in BASIC_TYPES.values()
@@ -96,6 +100,8 @@ class ProgramAPI:
             return shader._deleted
         if p == E.COMPILE_STATUS:
             return bool(shader._compiled is not None and shader._compiled.ok)
+        if p == COMPLETION_STATUS_KHR and self._extension_enabled("KHR_parallel_shader_compile"):
+            return True
         self._error(E.INVALID_ENUM, "getShaderParameter: pname")
         return None
 
@@ -262,6 +268,8 @@ class ProgramAPI:
             return 0 if link is None else len(link.attributes)
         if p == E.ACTIVE_UNIFORMS:
             return 0 if link is None else len(link.uniforms)
+        if p == COMPLETION_STATUS_KHR and self._extension_enabled("KHR_parallel_shader_compile"):
+            return True
         self._error(E.INVALID_ENUM, "getProgramParameter: pname")
         return None
 

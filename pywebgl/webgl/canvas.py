@@ -34,6 +34,7 @@ from pywebgl.webgl.context_factory import create_context
 from pywebgl.webgl.context_loss import is_lost, process_pending_restore
 from pywebgl.webgl.events import EventTarget
 from pywebgl.webgl.formats import unpremultiply
+from pywebgl.webgl.timer_queries import task_boundary
 
 if TYPE_CHECKING:  # pragma: no cover
     from PIL import Image
@@ -94,6 +95,7 @@ class Canvas(EventTarget):
         ctx = self._context
         if ctx is None or is_lost(ctx):
             return
+        task_boundary(ctx)  # timer query results ended before this frame become available
         if not self._dirty and self._displayed is not None:
             return  # nothing rendered this frame: the browser keeps showing the last one
         self._displayed = ctx._drawing_buffer_color().copy()

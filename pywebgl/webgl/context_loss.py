@@ -102,6 +102,8 @@ LOST_RESULTS: dict[str, Any] = {
     "isTexture": False,
 }
 
+COMPLETION_STATUS_KHR = 0x91B1
+
 _CREATES: dict[str, type] = {
     "createBuffer": WebGLBuffer,
     "createFramebuffer": WebGLFramebuffer,
@@ -258,6 +260,13 @@ def _lost_method(name: str, original: Callable) -> Callable:
             if cls is WebGLShader:
                 return WebGLShader(None, oid, args[0] if args else kwargs.get("type", 0))
             return cls(None, oid)  # born invalidated: it belongs to no live context
+    elif name in ("getShaderParameter", "getProgramParameter"):
+        # KHR_parallel_shader_compile: COMPLETION_STATUS_KHR is true on a lost context, so a
+        # page polling it never waits forever
+        def method(self: Any, *args: Any, **kwargs: Any) -> Any:
+            check(self, args, kwargs)
+            pname = args[1] if len(args) > 1 else kwargs.get("pname")
+            return True if pname == COMPLETION_STATUS_KHR else None
     else:
         result = LOST_RESULTS.get(name)
 

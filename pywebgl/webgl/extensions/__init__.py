@@ -56,8 +56,14 @@ class ExtensionObject:
 
 # getSupportedExtensions() order.  Chromium sorts its list alphabetically; so do we.
 _MODULES: tuple[str, ...] = (
+    "ext_disjoint_timer_query",
+    "khr_parallel_shader_compile",
     "oes_element_index_uint",
     "oes_standard_derivatives",
+    "stackgl_destroy_context",
+    "stackgl_resize_drawingbuffer",
+    "webgl_debug_renderer_info",
+    "webgl_debug_shaders",
     "webgl_lose_context",
 )
 
