@@ -78,9 +78,59 @@ def report() -> str:
     own = implementation_limits()
     width = max(len(n) for n, _ in own)
     lines.extend(f"  {n:<{width}}  {v}" for n, v in own)
-    lines.append("extensions:")
-    lines.extend(f"  {ext}" for ext in gl.getSupportedExtensions())
+    names = gl.getSupportedExtensions()
+    lines.append(f"extensions ({len(names)}):")
+    lines.extend(f"  {ext}" for ext in names)
+    added = extension_parameters(gl)
+    if added:
+        lines.append("limits and parameters the extensions add:")
+        width = max(len(n) for n, _ in added)
+        lines.extend(f"  {n:<{width}}  {_fmt(v)}" for n, v in added)
     return "\n".join(lines)
+
+
+# Constants of an extension that name a getParameter limit or string (by prefix); anything the
+# extension object carries with that prefix is queried, so the report follows what has landed
+_PARAMETER_PREFIXES = ("MAX_", "UNMASKED_")
+# Queries that are not limits by name but describe what an extension offers
+_EXTRA = {
+    "EXT_disjoint_timer_query": ("GPU_DISJOINT_EXT",),
+}
+
+
+def extension_parameters(gl: Any) -> list[tuple[str, Any]]:
+    """``(EXTENSION.PNAME, value)`` for every limit/parameter an offered extension adds, read
+    at run time through ``getExtension`` + ``getParameter`` (pnames the context rejects are
+    left out), plus the timer query counter bits and ASTC profiles, and the compressed formats
+    once every extension is enabled."""
+    out: list[tuple[str, Any]] = []
+    for name in gl.getSupportedExtensions():
+        if name.startswith("STACKGL_"):
+            continue
+        ext = gl.getExtension(name)
+        if ext is None:
+            continue
+        pnames = [a for a in dir(type(ext)) if a.startswith(_PARAMETER_PREFIXES)]
+        pnames += [a for a in _EXTRA.get(name, ()) if hasattr(ext, a)]
+        for pname in pnames:
+            value = getattr(ext, pname)
+            if not isinstance(value, int):
+                continue
+            result = gl.getParameter(value)
+            if gl.getError() == E.NO_ERROR:
+                out.append((f"{name}.{pname}", result))
+        if name == "EXT_disjoint_timer_query":
+            for target in ("TIME_ELAPSED_EXT", "TIMESTAMP_EXT"):
+                bits = ext.getQueryEXT(getattr(ext, target), ext.QUERY_COUNTER_BITS_EXT)
+                out.append((f"{name}.QUERY_COUNTER_BITS_EXT ({target})", bits))
+        profiles = getattr(ext, "getSupportedProfiles", None)
+        if callable(profiles):
+            out.append((f"{name}.getSupportedProfiles()", ", ".join(profiles() or [])))
+    formats = gl.getParameter(E.COMPRESSED_TEXTURE_FORMATS)
+    if formats is not None and len(formats):
+        out.append(("COMPRESSED_TEXTURE_FORMATS (all enabled)", f"{len(formats)} formats"))
+    gl.getError()
+    return out
 
 
 def rasterizer_path() -> str:
