@@ -43,6 +43,7 @@ from typing import Any
 
 import numpy as np
 
+from pywebgl.viewer import remote_extensions
 from pywebgl.webgl import enums as E
 from pywebgl.webgl import idl
 from pywebgl.webgl.canvas import Canvas
@@ -126,7 +127,7 @@ class RecordingContext(WebGLRenderingContext):
         if name == "linkProgram":
             prefix = self._rec_attribute_bindings(args[0])
         command: list[Any] = [name, encoded]
-        if isinstance(result, WebGLObject):
+        if isinstance(result, WebGLObject) or _extension_create(name, result):
             command.append(result._id)
         elif isinstance(result, WebGLUniformLocation):
             command.append(self._rec_location_handle(result))
@@ -179,7 +180,9 @@ class RecordingContext(WebGLRenderingContext):
             return {"n": "NaN" if math.isnan(f) else ("Infinity" if f > 0 else "-Infinity")}
         if isinstance(value, np.bool_):
             return bool(value)
-        if isinstance(value, WebGLObject):
+        if isinstance(value, WebGLObject) or (
+            "." in name and getattr(value, "_id", None) is not None and hasattr(value, "_context")
+        ):  # WebGL objects, also those an extension defines
             return {"o": value._id}
         if isinstance(value, WebGLUniformLocation):
             return {"u": self._rec_location_handle(value)}
@@ -205,6 +208,12 @@ class RecordingContext(WebGLRenderingContext):
                 return {"b": len(blobs) - 1, "k": idl.TYPED_ARRAY_CLASSES[np.dtype(dtype)]}
             return [self._rec_encode(name, index, v, blobs) for v in value]
         raise RecordingError(f"{name}: cannot send a {type(value).__name__} to WebGL")
+
+
+def _extension_create(name: str, result: Any) -> bool:
+    """An object made by an extension's create* (``OES_vertex_array_object.createVertexArrayOES``)."""
+    _, _, method = name.partition(".")
+    return method.startswith("create") and getattr(result, "_id", None) is not None
 
 
 def _forget(table: dict[int, int], freed: list[int], key: int, handle: int) -> None:
@@ -266,6 +275,16 @@ for _name in FORWARDED_METHODS:
     if callable(_base):
         setattr(RecordingContext, _name, _make_forwarder(_name, _base))
 del _name, _base
+
+
+def _get_extension(self: RecordingContext, *args: Any, **kwargs: Any) -> Any:
+    """getExtension, forwarded (the browser enables it too), handing out the extension object
+    wrapped so its own calls are forwarded as well (``remote_extensions.py``)."""
+    ext = self._rec_invoke("getExtension", WebGLRenderingContext.getExtension, args, kwargs)
+    return remote_extensions.wrap(self, ext)
+
+
+RecordingContext.getExtension = _get_extension  # type: ignore[method-assign]
 
 
 class RemoteCanvas(Canvas):

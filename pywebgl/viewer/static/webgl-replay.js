@@ -48,6 +48,7 @@ export class Replayer {
     this.disposed = true;
     const ext = this.gl && this.gl.getExtension("WEBGL_lose_context");
     if (ext) ext.loseContext();
+    if (this.extensions) this.extensions.clear();
     this.objects.clear();
     this.locations.clear();
   }
@@ -89,13 +90,16 @@ export class Replayer {
           }
           continue;
         }
-        const fn = gl[name];
+        // "EXTENSION.method": a call on the browser's own extension object
+        const dot = name.indexOf(".");
+        const target = dot < 0 ? gl : this.extension(name.slice(0, dot));
+        const fn = target ? target[name.slice(dot + 1)] : undefined;
         if (typeof fn !== "function") {
           report.messages.push(`${name}: not a WebGL function in this browser`);
           continue;
         }
         const args = rawArgs.map((a) => decode(a, name));
-        const result = fn.apply(gl, args);
+        const result = fn.apply(target, args);
         if (handle !== undefined) {
           if (name === "getUniformLocation") {
             this.locations.set(handle, result);
@@ -118,9 +122,17 @@ export class Replayer {
     return report;
   }
 
+  // The browser's extension object (getExtension was replayed when the page enabled it)
+  extension(name) {
+    if (!this.extensions) this.extensions = new Map();
+    if (!this.extensions.has(name)) this.extensions.set(name, this.gl.getExtension(name));
+    return this.extensions.get(name);
+  }
+
   afterCall(name, args, rawArgs, result, report) {
     const gl = this.gl;
-    if (name.startsWith("delete") && rawArgs[0] && rawArgs[0].o !== undefined) {
+    const method = name.slice(name.indexOf(".") + 1);
+    if (method.startsWith("delete") && rawArgs[0] && rawArgs[0].o !== undefined) {
       this.objects.delete(rawArgs[0].o);
     } else if (name === "compileShader") {
       if (args[0] && !gl.getShaderParameter(args[0], gl.COMPILE_STATUS)) {
