@@ -211,7 +211,8 @@ class RecordingContext(WebGLRenderingContext):
 
 
 def _extension_create(name: str, result: Any) -> bool:
-    """An object made by an extension's create* (``OES_vertex_array_object.createVertexArrayOES``)."""
+    """Made by an extension's create* (``OES_vertex_array_object.createVertexArrayOES``)
+    (its handle is its ``_id``, as for the context's own objects)."""
     _, _, method = name.partition(".")
     return method.startswith("create") and getattr(result, "_id", None) is not None
 
