@@ -51,14 +51,17 @@ class TimingRenderer:
 
     def __init__(self, inner: Any, query: WebGLTimerQueryEXT) -> None:
         self.inner = inner
-        self.query = query
+        self.query: WebGLTimerQueryEXT | None = query
 
     def _timed(self, fn: Any, *args: Any) -> Any:
+        query = self.query
+        if query is None:  # its query ended while another wrapper sat on top: pass through
+            return fn(*args)
         start = time.perf_counter_ns()
         try:
             return fn(*args)
         finally:
-            self.query._elapsed += time.perf_counter_ns() - start
+            query._elapsed += time.perf_counter_ns() - start
 
     def clear(self, *args: Any) -> Any:
         return self._timed(self.inner.clear, *args)
@@ -99,6 +102,11 @@ class TimerState:
         impl = ctx._renderer_impl
         if isinstance(impl, TimingRenderer) and impl.query is query:
             ctx._renderer_impl = impl.inner
+        else:  # another wrapper (insight's recorder) was installed on top meanwhile
+            while impl is not None:
+                if isinstance(impl, TimingRenderer) and impl.query is query:
+                    impl.query = None
+                impl = getattr(impl, "inner", None)
         self.active = None
         if keep_result:
             query._result = query._elapsed
