@@ -34,6 +34,18 @@ const callTime = best(() => seconds(() => {
   gl.getError() // the batch has run in Python when this returns
 }))
 
+// a void extension call (generated from the extension table): queued like depthMask; each
+// of these records INVALID_OPERATION in Python (no query is active), a little more work
+const timer = gl.getExtension('EXT_disjoint_timer_query')
+const extTime = best(() => seconds(() => {
+  for (let i = 0; i < N_CALLS; i++) timer.endQueryEXT(timer.TIME_ELAPSED_EXT)
+  gl.getError()
+}))
+const N_EXT_TRIPS = 5000
+const extTripTime = best(() => seconds(() => {
+  for (let i = 0; i < N_EXT_TRIPS; i++) timer.getQueryEXT(timer.TIME_ELAPSED_EXT, timer.QUERY_COUNTER_BITS_EXT)
+}))
+
 // a typical per-draw call: a 4x4 matrix as a Float32Array (a blob per call)
 const N_MATRIX = 50000
 const prog = gl.createProgram()
@@ -77,6 +89,8 @@ const readTime = best(() => seconds(() => {
 
 const rows = [
   ['batched void calls (depthMask)', `${Math.round(N_CALLS / callTime).toLocaleString('en')} calls/s`, '>= 300,000'],
+  ['batched void extension calls', `${Math.round(N_CALLS / extTime).toLocaleString('en')} calls/s`, ''],
+  ['extension round trip (getQueryEXT)', `${(extTripTime / N_EXT_TRIPS * 1e6).toFixed(1)} us`, ''],
   ['batched uniformMatrix4fv', `${Math.round(N_MATRIX / matrixTime).toLocaleString('en')} calls/s`, ''],
   ['round trip (getError)', `${(tripTime / N_TRIPS * 1e6).toFixed(1)} us`, '<= 30'],
   ['bufferData 64 MiB', `${Math.round(data.length / MB / uploadTime)} MB/s`, '>= 500'],
