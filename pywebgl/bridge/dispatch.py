@@ -280,8 +280,10 @@ class Session:
                         args = calls[i + 1 : i + 1 + k]
                         i += 1 + k
                         result = self.ext_calls.call(args, blobs)
-                        self._after_extension_call()
-                        bound, ctx, ctx_class = self._rebind()
+                        if self.ext_calls.may_restore[args[1]]:
+                            self._after_extension_call()
+                        if ctx.__class__ is not ctx_class:  # lost or restored by that call
+                            bound, ctx, ctx_class = self._rebind()
                     else:
                         k = OP_ARITY[code]
                         args = calls[i + 1 : i + 1 + k]

@@ -33,7 +33,10 @@ class ExtensionCalls:
         self.session = session
         self.table = ext_table.load()
         self.operations = self.table.operations
+        self.creates = [op.creates for op in self.operations]
         self.arity = [len(op.args) + (1 if op.creates else 0) for op in self.operations]
+        # calls after which a requested restore runs (WEBGL_lose_context.restoreContext)
+        self.may_restore = [op.extension == "WEBGL_lose_context" for op in self.operations]
         self.steps = [self._steps(op) for op in self.operations]
         self._foreigners: dict[str, Any] = {}
 
@@ -83,19 +86,20 @@ class ExtensionCalls:
         ext = self.session.objects.get(args[0])
         index = args[1]
         op = self.operations[index]
-        rest = args[2:]
         fn = getattr(ext, op.name, None)
-        if not callable(fn):
+        if fn is None:
             raise NotImplementedError(f"pywebgl has no {op.extension}.{op.name}")
-        if op.creates:
-            rest, new_id = rest[:-1], rest[-1]
-        out = list(rest)
-        for k, step in self.steps[index]:
+        steps = self.steps[index]
+        if self.creates[index]:
+            result = fn(*args[2:-1])
+            self.session._register(args[-1], result)
+            return result
+        if not steps:
+            return fn(*args[2:])
+        out = args[2:]
+        for k, step in steps:
             out[k] = step(out[k], blobs)
-        result = fn(*out)
-        if op.creates:
-            self.session._register(new_id, result)
-        return result
+        return fn(*out)
 
     def name(self, index: Any) -> str:
         if isinstance(index, int) and 0 <= index < len(self.operations):
