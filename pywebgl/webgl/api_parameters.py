@@ -148,6 +148,10 @@ class ParameterAPI:
             return self._hints.fragment_shader_derivative
         if p == TF.MAX_TEXTURE_MAX_ANISOTROPY_EXT and self._extension_enabled(TF.ANISOTROPIC):
             return TF.MAX_ANISOTROPY
+        for ext in self._extension_objects.values():  # pnames an enabled extension adds
+            added = getattr(ext, "_parameters", None)
+            if added and p in added:
+                return added[p](self)
         getter = PARAMETERS.get(p)
         if getter is None:
             self._error(E.INVALID_ENUM, f"getParameter: unknown pname {E.enum_name(p)}")
