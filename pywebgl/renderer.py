@@ -107,6 +107,13 @@ class FixedFunctionState:
     dither: bool = True
     sample_coverage: bool = False
     sample_alpha_to_coverage: bool = False
+    # extensions (pywebgl/webgl/fixed_function_extensions.py); the defaults are GL's
+    polygon_offset_clamp: float = 0.0  # EXT_polygon_offset_clamp (0: no clamp)
+    polygon_offset_line: bool = False  # WEBGL_polygon_mode: offset for LINE-mode polygons
+    polygon_mode: int = 0x1B02  # WEBGL_polygon_mode: FILL_WEBGL or LINE_WEBGL (0x1B01)
+    depth_clamp: bool = False  # EXT_depth_clamp: no near/far clipping, window z clamped
+    clip_origin: int = 0x8CA1  # EXT_clip_control: LOWER_LEFT_EXT or UPPER_LEFT_EXT (0x8CA2)
+    clip_depth_mode: int = 0x935E  # NEGATIVE_ONE_TO_ONE_EXT or ZERO_TO_ONE_EXT (0x935F)
 
 
 @dataclass

@@ -219,18 +219,19 @@ _CULL_CODES = {None: 0, 0x0404: 1, 0x0405: 2, 0x0408: 3}  # FRONT, BACK, FRONT_A
 
 def setup_triangles(
     verts: np.ndarray, prim: np.ndarray, fx: np.ndarray, fy: np.ndarray, z: np.ndarray,
-    ccw_front: bool, cull: int | None, offset: tuple[float, float] | None,
+    ccw_front: bool, cull: int | None, offset: tuple[float, float, float] | None,
     rect: tuple[int, int, int, int], top_is_high_y: bool, one: int, half: int,
 ) -> tuple | None:  # fmt: skip
     """The kernel's setup of unclipped triangles as (count, V, prim, front, planes (9, k),
     edges (3, 3, k), bbox (k, 4), raster table (T (14, k), ys, n)) trimmed to the kept
     triangles, or None when ``prim`` repeats (clipped pieces: the NumPy path).  ``cull``:
-    the GL cull face when culling is enabled; ``offset``: (factor, r * units)."""
+    the GL cull face when culling is enabled; ``offset``: (factor, r * units, clamp)."""
     x0, y0, x1, y1 = rect
     k, V, P, F, PL, E, BB, TT, YS, NR = _KERNELS["setup_triangles"](
         np.ascontiguousarray(verts, np.int64), np.ascontiguousarray(prim, np.int64), fx, fy,
         z, ccw_front, _CULL_CODES[cull], offset is not None,
         0.0 if offset is None else float(offset[0]), 0.0 if offset is None else float(offset[1]),
+        0.0 if offset is None else float(offset[2]),
         x0, y0, x1, y1, top_is_high_y, one, half,
     )  # fmt: skip
     if k < 0:

@@ -218,6 +218,18 @@ def _equation(eq: int, s, d, out: np.ndarray) -> None:
         np.add(s, d, out=out)
 
 
+def _minmax(eq: int, s: np.ndarray, d: np.ndarray, out: np.ndarray) -> bool:
+    """out = min(s, d) or max(s, d) for EXT_blend_minmax's MIN_EXT / MAX_EXT equations (the
+    blend factors are not used); False for the other equations."""
+    if eq == gl.MIN_EXT:
+        np.minimum(s, d, out=out)
+    elif eq == gl.MAX_EXT:
+        np.maximum(s, d, out=out)
+    else:
+        return False
+    return True
+
+
 _CONSTANT_FACTORS = (
     gl.CONSTANT_COLOR,
     gl.ONE_MINUS_CONSTANT_COLOR,
@@ -241,18 +253,20 @@ def blend(state: FixedFunctionState, src: np.ndarray, dst: np.ndarray) -> np.nda
         const = np.clip(np.asarray(state.blend_color, src.dtype), 0.0, 1.0)[:, None]
     eq_rgb, eq_a = state.blend_equation
     out = np.empty_like(src)
-    _equation(
-        eq_rgb,
-        _term(src[:3], _blend_factor(srgb, src, dst, const, False)),
-        _term(dst[:3], _blend_factor(drgb, src, dst, const, False)),
-        out[:3],
-    )
-    _equation(
-        eq_a,
-        _term(src[3:4], _blend_factor(sa, src, dst, const, True)),
-        _term(dst[3:4], _blend_factor(da, src, dst, const, True)),
-        out[3:4],
-    )
+    if not _minmax(eq_rgb, src[:3], dst[:3], out[:3]):
+        _equation(
+            eq_rgb,
+            _term(src[:3], _blend_factor(srgb, src, dst, const, False)),
+            _term(dst[:3], _blend_factor(drgb, src, dst, const, False)),
+            out[:3],
+        )
+    if not _minmax(eq_a, src[3:4], dst[3:4], out[3:4]):
+        _equation(
+            eq_a,
+            _term(src[3:4], _blend_factor(sa, src, dst, const, True)),
+            _term(dst[3:4], _blend_factor(da, src, dst, const, True)),
+            out[3:4],
+        )
     return out
 
 
@@ -344,6 +358,8 @@ def blend_lanes(state: FixedFunctionState, src: np.ndarray, dst: np.ndarray) -> 
         const = np.clip(np.asarray(state.blend_color, src.dtype), 0.0, 1.0)
     s, d = src.reshape(-1), dst.reshape(-1)
     out = np.empty_like(s)
+    if _minmax(state.blend_equation[0], s, d, out):
+        return out.reshape(src.shape)
     fs, fd = _lane_factor(f_s, s, d, const), _lane_factor(f_d, s, d, const)
     _equation(
         state.blend_equation[0],

@@ -86,3 +86,10 @@ MIPMAP_FILTERS = frozenset(
 REPEAT = 0x2901
 CLAMP_TO_EDGE = 0x812F
 MIRRORED_REPEAT = 0x8370
+
+# Fixed-function extensions (pywebgl/webgl/fixed_function_extensions.py)
+MIN_EXT = 0x8007  # EXT_blend_minmax
+MAX_EXT = 0x8008
+LINE_WEBGL = 0x1B01  # WEBGL_polygon_mode
+UPPER_LEFT_EXT = 0x8CA2  # EXT_clip_control
+ZERO_TO_ONE_EXT = 0x935F

@@ -373,7 +373,7 @@ def raster_spans(T, ys, n, t, r, t1, cum, chunk, tri, xs, yv):
 
 @njit(**_OPTS)
 def setup_triangles(verts, prim, fx, fy, fz, ccw_front, cull, has_offset, off_factor,
-                    off_units, x0r, y0r, x1r, y1r, top_high, one, half):  # fmt: skip
+                    off_units, off_clamp, x0r, y0r, x1r, y1r, top_high, one, half):  # fmt: skip
     """setup.setup_triangles / _setup_small for unclipped triangles (no repeated
     ``prim``): facing, culling, counter-clockwise orientation, edges with the fill-rule
     bias, barycentric and z planes (float64, polygon offset), clipped bounding boxes and
@@ -469,7 +469,12 @@ def setup_triangles(verts, prim, fx, fy, fz, ccw_front, cull, has_offset, off_fa
         if has_offset:
             a7, a8 = abs(p7), abs(p8)
             m = a7 if (a7 >= a8 or a7 != a7) else a8  # np.maximum: NaN propagates
-            p6 += m * off_factor + off_units
+            o = m * off_factor + off_units
+            if off_clamp > 0.0 and o > off_clamp:  # EXT_polygon_offset_clamp (setup.clamp_offset)
+                o = off_clamp
+            elif off_clamp < 0.0 and o < off_clamp:
+                o = off_clamp
+            p6 += o
         PL[k, 6] = p6
         PL[k, 7] = p7
         PL[k, 8] = p8

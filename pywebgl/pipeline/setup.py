@@ -184,12 +184,29 @@ def raster_table_small(cols: list, ys: list, ns: list) -> tuple:
 SMALL_SETUP = 4  # at most this many triangles: set up with Python scalars (_setup_small)
 
 
-def _polygon_offset(state: FixedFunctionState, depth_bits: int) -> tuple[float, float] | None:
-    """(factor, r * units) of an enabled polygon offset (section 3.5.2), else None."""
-    if not state.polygon_offset_fill:
+def polygon_offset(
+    state: FixedFunctionState, depth_bits: int, enabled: bool | None = None
+) -> tuple[float, float, float] | None:
+    """(factor, r * units, clamp) of an enabled polygon offset (section 3.5.2), else None.
+    ``enabled`` overrides POLYGON_OFFSET_FILL (WEBGL_polygon_mode's LINE mode uses
+    POLYGON_OFFSET_LINE_WEBGL)."""
+    if not (state.polygon_offset_fill if enabled is None else enabled):
         return None
     factor, units = state.polygon_offset
-    return float(factor), depth_unit(depth_bits) * float(units)
+    return float(factor), depth_unit(depth_bits) * float(units), float(state.polygon_offset_clamp)
+
+
+def clamp_offset(o, clamp: float):
+    """EXT_polygon_offset_clamp: the offset o (scalar or array) limited to min(o, clamp)
+    for clamp > 0, max(o, clamp) for clamp < 0; clamp 0 (or NaN) leaves it.  A NaN offset
+    stays NaN (the comparisons are false), as in the kernel's form of the same test."""
+    if clamp > 0.0:
+        return np.where(o > clamp, clamp, o) if isinstance(o, np.ndarray) else (
+            clamp if o > clamp else o)
+    if clamp < 0.0:
+        return np.where(o < clamp, clamp, o) if isinstance(o, np.ndarray) else (
+            clamp if o < clamp else o)
+    return o
 
 
 def _setup_small(
@@ -220,7 +237,7 @@ def _setup_small(
         zl = win.z.take(verts).tolist()
     ccw_front = state.front_face == gl.CCW
     cull = state.cull_face if state.cull_face_enabled else None
-    offset = _polygon_offset(state, depth_bits)
+    offset = polygon_offset(state, depth_bits)
     x0r, y0r, x1r, y1r = rect
     out_v, out_prim, out_front, out_p, out_e, out_b, out_r, out_yn = ([] for _ in range(8))
     for j, (v0, v1, v2) in enumerate(vl):
@@ -258,7 +275,7 @@ def _setup_small(
         if offset is not None:
             a7, a8 = abs(p7), abs(p8)
             m = a7 if (a7 >= a8 or a7 != a7) else a8  # np.maximum (NaN propagates)
-            p6 += m * offset[0] + offset[1]
+            p6 += clamp_offset(m * offset[0] + offset[1], offset[2])
         xmin, xmax = min(xa, xb, xc), max(xa, xb, xc)
         ymin, ymax = min(ya, yb, yc), max(ya, yb, yc)
         box = (
@@ -307,7 +324,7 @@ def _setup_compiled(prims, win, state, rect, depth_bits, top_is_high_y) -> Primi
     was clipped into pieces (their facing comes from the summed area: the NumPy path)."""
     from pywebgl.pipeline import compiled
 
-    offset = _polygon_offset(state, depth_bits)
+    offset = polygon_offset(state, depth_bits)
     got = compiled.setup_triangles(
         prims.verts, prims.prim, win.fx, win.fy, win.z, state.front_face == gl.CCW,
         state.cull_face if state.cull_face_enabled else None, offset, rect, top_is_high_y,
@@ -412,11 +429,10 @@ def setup_triangles(
     planes[6] = z[0] + dz1 * planes[0] + dz2 * planes[3]
     planes[7] = dz1 * planes[1] + dz2 * planes[4]
     planes[8] = dz1 * planes[2] + dz2 * planes[5]
-    if state.polygon_offset_fill:
-        factor, units = state.polygon_offset
-        r = depth_unit(depth_bits)  # minimum resolvable difference (float32 depth: 2**-24)
+    offset = polygon_offset(state, depth_bits)
+    if offset is not None:  # r * units: r is the depth buffer's minimum resolvable difference
         m = np.maximum(np.abs(planes[7]), np.abs(planes[8]))
-        planes[6] += m * float(factor) + r * float(units)
+        planes[6] += clamp_offset(m * offset[0] + offset[1], offset[2])
     # three-way minimum/maximum as two ufunc calls each (reductions over a length-3 axis
     # cost more per call for the few triangles of small draws)
     bbox = _clamped_bbox(

@@ -80,6 +80,7 @@ from pywebgl.pipeline.interpolate import (
     single_primitive,
 )
 from pywebgl.pipeline.memory import tune_malloc
+from pywebgl.pipeline.polygon_mode import line_mode, triangle_edges
 from pywebgl.pipeline.rasterize import DEFAULT_CHUNK, _raster_table, rasterize, row_groups
 from pywebgl.pipeline.setup import (
     clip_rect,
@@ -89,6 +90,12 @@ from pywebgl.pipeline.setup import (
     to_window,
 )
 from pywebgl.pipeline.vertex_stage import shade_vertices
+from pywebgl.pipeline.view_volume import (
+    apply_clip_control,
+    clamp_keys,
+    needs_key_clamp,
+    without_near_far,
+)
 from pywebgl.renderer import (
     ClearRequest,
     DrawCall,
@@ -289,20 +296,28 @@ class SoftwareRenderer:
         trace = self.tracer
         if trace:
             trace("vertices", call.draw_id, vb)
+        # EXT_clip_control: y flip (facing with it) and z in [0, 1] (pipeline/view_volume.py)
+        vb, state = apply_clip_control(vb, state)
         # 3. primitive assembly
         prims = assemble(call.mode, vb.elements, call.draw_id)
+        edges = None
+        if prims.kind == KIND_TRIANGLE and line_mode(state):  # WEBGL_polygon_mode LINE
+            prims, edges = triangle_edges(vb, prims, state, target.depth_bits)
         if trace:
             trace("primitives", call.draw_id, prims)
         if prims.verts.shape[0] == 0:
             return
-        # 4. clipping
+        # 4. clipping (EXT_depth_clamp: not against the near and far planes)
         planes = clip_planes(state.viewport)
+        volume = VOLUME_PLANES
+        if state.depth_clamp:
+            planes, volume = without_near_far(planes), without_near_far(volume)
         if prims.kind == KIND_POINT:
             prims = clip_points(vb, prims, planes)
         elif prims.kind == KIND_LINE:
             vb, prims = clip_lines(vb, prims, planes)
         else:
-            vb, prims = clip_triangles(vb, prims, VOLUME_PLANES, state.viewport, state.depth_range)
+            vb, prims = clip_triangles(vb, prims, volume, state.viewport, state.depth_range)
         if trace:
             trace("clipped", call.draw_id, prims)
         if prims.verts.shape[0] == 0:
@@ -313,6 +328,8 @@ class SoftwareRenderer:
             setup = setup_points(prims, vb, win, rect)
         elif prims.kind == KIND_LINE:
             setup = setup_lines(prims, win, rect)
+            if edges is not None:  # polygon edges: the polygon's facing and offset
+                edges.apply(setup, win)
         else:
             setup = setup_triangles(
                 prims, win, state, rect, target.depth_bits, compiled=self.compiled
@@ -389,6 +406,8 @@ class SoftwareRenderer:
         if not self.early_depth:
             return None
         state = call.state
+        if needs_key_clamp(state):  # EXT_depth_clamp to a narrow range: keys clamped per layer
+            return None
         exe = call.executable
         has_color = views.target.color is not None and any(state.color_mask)
         if (state.blend and has_color) or exe.may_discard:
@@ -975,6 +994,8 @@ class SoftwareRenderer:
         if batch.z is not None:
             z = batch.z if sel is None else batch.z.take(sel)
             zq = quantize_depth(z, ctx.views.target.depth_bits)
+            if needs_key_clamp(ctx.call.state):  # EXT_depth_clamp (pipeline/view_volume.py)
+                zq = clamp_keys(zq, ctx.call.state, ctx.views.target.depth_bits)
         else:  # no depth test: the depth value is never read (a read-only constant)
             zq = _const("zq0", k, (), np.int64, 0)
         state = ctx.call.state

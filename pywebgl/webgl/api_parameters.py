@@ -12,6 +12,7 @@ import numpy as np
 
 from pywebgl import limits
 from pywebgl.webgl import enums as E
+from pywebgl.webgl import fixed_function_extensions as X
 from pywebgl.webgl import validate as V
 
 
@@ -147,6 +148,9 @@ class ParameterAPI:
             return self._hints.fragment_shader_derivative
         getter = PARAMETERS.get(p)
         if getter is None:
+            found, value = X.parameter(self, p)  # fixed-function extension state
+            if found:
+                return value
             self._error(E.INVALID_ENUM, f"getParameter: unknown pname {E.enum_name(p)}")
             return None
         return getter(self)

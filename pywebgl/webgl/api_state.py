@@ -9,6 +9,7 @@ from typing import Any
 
 from pywebgl import limits
 from pywebgl.webgl import enums as E
+from pywebgl.webgl import fixed_function_extensions as X
 from pywebgl.webgl import validate as V
 
 _U32 = 0xFFFFFFFF
@@ -19,7 +20,11 @@ class StateAPI:
     def _set_capability(self: Any, cap: Any, value: bool) -> None:
         c = V.to_int(cap, "cap")
         if c not in V.CAPABILITIES:
-            self._error(E.INVALID_ENUM, "enable/disable: cap")
+            attr = X.capability(self, c)  # DEPTH_CLAMP_EXT, POLYGON_OFFSET_LINE_WEBGL
+            if attr is None:
+                self._error(E.INVALID_ENUM, "enable/disable: cap")
+            else:
+                setattr(self._fixed, attr, value)
             return
         f = self._fixed
         if c == E.BLEND:
@@ -50,8 +55,11 @@ class StateAPI:
     def isEnabled(self: Any, cap: int) -> bool:
         c = V.to_int(cap, "cap")
         if c not in V.CAPABILITIES:
-            self._error(E.INVALID_ENUM, "isEnabled: cap")
-            return False
+            attr = X.capability(self, c)
+            if attr is None:
+                self._error(E.INVALID_ENUM, "isEnabled: cap")
+                return False
+            return bool(getattr(self._fixed, attr))
         f = self._fixed
         return bool(
             {
@@ -76,7 +84,9 @@ class StateAPI:
 
     def blendEquationSeparate(self: Any, modeRGB: int, modeAlpha: int) -> None:
         rgb, alpha = V.to_int(modeRGB), V.to_int(modeAlpha)
-        if rgb not in V.BLEND_EQUATIONS or alpha not in V.BLEND_EQUATIONS:
+        if not all(  # MIN_EXT / MAX_EXT with EXT_blend_minmax
+            m in V.BLEND_EQUATIONS or X.blend_equation_allowed(self, m) for m in (rgb, alpha)
+        ):
             self._error(E.INVALID_ENUM, "blendEquation: mode")
             return
         self._fixed.blend_equation = (rgb, alpha)
@@ -155,6 +165,7 @@ class StateAPI:
 
     def polygonOffset(self: Any, factor: float, units: float) -> None:
         self._fixed.polygon_offset = (V.to_float(factor), V.to_float(units))
+        self._fixed.polygon_offset_clamp = 0.0  # EXT_polygon_offset_clamp: clamp 0
 
     def sampleCoverage(self: Any, value: float, invert: bool) -> None:
         self._multisample.coverage_value = V.clampf(value)

@@ -56,9 +56,14 @@ class ExtensionObject:
 
 # getSupportedExtensions() order.  Chromium sorts its list alphabetically; so do we.
 _MODULES: tuple[str, ...] = (
+    "ext_blend_minmax",
+    "ext_clip_control",
+    "ext_depth_clamp",
+    "ext_polygon_offset_clamp",
     "oes_element_index_uint",
     "oes_standard_derivatives",
     "webgl_lose_context",
+    "webgl_polygon_mode",
 )
 
 
