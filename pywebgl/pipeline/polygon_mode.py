@@ -2,9 +2,12 @@
 
 The extension (WEBGL_polygon_mode, after ANGLE_polygon_mode and OpenGL 4.5 section 14.6.4)
 rasterises each polygon in LINE mode as the line segments of its boundary, after facing is
-determined and culling applied; the fragments keep the polygon's facing (gl_FrontFacing,
-the stencil face), and polygon offset applies to them when POLYGON_OFFSET_LINE_WEBGL is
-enabled (POLYGON_OFFSET_FILL then has no effect), with m the polygon's depth slope.
+determined and culling applied; polygon offset applies to them when
+POLYGON_OFFSET_LINE_WEBGL is enabled (POLYGON_OFFSET_FILL then has no effect).  The edge
+fragments are those of lines, as Chromium draws them: gl_FrontFacing is true and the front
+stencil state applies (differential scene polygon_mode_wireframe), and the offset's slope m
+is the line's own (``_line_slope``, SwiftShader's line parallelogram), where OpenGL 4.5
+section 14.6.5 gives them the polygon's facing and depth slope.
 
 As SwiftShader does (Chromium's rasteriser), facing comes from the unclipped triangle: the
 sign of det [x y w] of its clip coordinates, which for w > 0 everywhere is the sign of its
@@ -28,7 +31,7 @@ from pywebgl.pipeline.batches import (
     WindowVertices,
 )
 from pywebgl.pipeline.clip import drop_non_finite
-from pywebgl.pipeline.setup import ONE, clamp_offset, polygon_offset
+from pywebgl.pipeline.setup import clamp_offset, polygon_offset
 from pywebgl.renderer import FixedFunctionState
 
 
@@ -38,41 +41,27 @@ def line_mode(state: FixedFunctionState) -> bool:
 
 @dataclass
 class EdgeLines:
-    """Per edge line (sorted by ``prim``): the polygon's facing and its depth offset."""
+    """What the edge lines of one draw need after line setup: the polygon offset."""
 
-    prim: np.ndarray  # (3t,) int64 line primitive ids, ascending
-    front: np.ndarray  # (3t,) bool
-    tri_verts: np.ndarray  # (3t, 3) rows of the edge's triangle (for the offset slope)
     offset: tuple[float, float, float] | None  # (factor, r * units, clamp) or None
 
     def apply(self, setup: PrimitiveSetup, win: WindowVertices) -> None:
-        """Give the set-up lines (a subset of the edges, same ids) their polygon's facing and
-        polygon offset.  ``setup`` is fresh (nothing derived from its planes is cached)."""
-        if setup.count == 0:
+        """Add the polygon offset to the set-up edge lines' window z.  ``setup`` is fresh
+        (nothing derived from its planes is cached yet)."""
+        if setup.count == 0 or self.offset is None:
             return
-        idx = np.searchsorted(self.prim, setup.prim)
-        setup.front = self.front[idx]
-        if self.offset is not None:
-            m = _depth_slope(win, self.tri_verts[idx])
-            factor, units, clamp = self.offset
-            setup.planes[6] += clamp_offset(m * factor + units, clamp)
+        m = _line_slope(setup, win)
+        factor, units, clamp = self.offset
+        setup.planes[6] += clamp_offset(m * factor + units, clamp)
 
 
-def _depth_slope(win: WindowVertices, tv: np.ndarray) -> np.ndarray:
-    """max(|dz/dx|, |dz/dy|) of each triangle's window z plane over its snapped window
-    positions (section 3.5.2's m); 0 for a triangle without a window position (a vertex at
-    w <= 0) or of zero area."""
-    x = win.fx[tv] / ONE
-    y = win.fy[tv] / ONE
-    z = win.z[tv]
-    dx1, dy1, dz1 = x[:, 1] - x[:, 0], y[:, 1] - y[:, 0], z[:, 1] - z[:, 0]
-    dx2, dy2, dz2 = x[:, 2] - x[:, 0], y[:, 2] - y[:, 0], z[:, 2] - z[:, 0]
-    area = dx1 * dy2 - dx2 * dy1
-    ok = (area != 0) & (win.inv_w[tv] > 0).all(axis=1)
-    a = np.where(ok, area, 1.0)
-    dzdx = (dz1 * dy2 - dz2 * dy1) / a
-    dzdy = (dx1 * dz2 - dx2 * dz1) / a
-    return np.where(ok, np.maximum(np.abs(dzdx), np.abs(dzdy)), 0.0)
+def _line_slope(setup: PrimitiveSetup, win: WindowVertices) -> np.ndarray:
+    """The depth slope of each set-up line as SwiftShader's line parallelogram has it: the
+    line's z change per pixel along its major axis, |dz| / max(|dx|, |dy|)."""
+    e = setup.line_ends
+    dz = win.z[setup.verts[:, 1]] - win.z[setup.verts[:, 0]]
+    major = np.maximum(np.abs(e[:, 2] - e[:, 0]), np.abs(e[:, 3] - e[:, 1]))
+    return np.abs(dz) / major
 
 
 def triangle_edges(
@@ -99,18 +88,13 @@ def triangle_edges(
             keep &= front
         else:  # FRONT_AND_BACK
             keep[:] = False
-    v, front, prim = v[keep], front[keep], prims.prim[keep]
+    v, prim = v[keep], prims.prim[keep]
     t = v.shape[0]
     lines = np.empty((t, 3, 2), np.int64)
     lines[:, :, 0] = v
     lines[:, :, 1] = v[:, [1, 2, 0]]
     ids = (prim[:, None] * 3 + np.arange(3)).reshape(-1)
     order = np.argsort(ids, kind="stable")  # prims.prim ascends: already sorted
-    edges = EdgeLines(
-        ids[order],
-        np.repeat(front, 3)[order],
-        np.repeat(v, 3, axis=0)[order],
-        polygon_offset(state, depth_bits, enabled=state.polygon_offset_line),
-    )
+    edges = EdgeLines(polygon_offset(state, depth_bits, enabled=state.polygon_offset_line))
     batch = PrimitiveBatch(KIND_LINE, lines.reshape(-1, 2)[order], ids[order], prims.draw_id)
     return batch, edges

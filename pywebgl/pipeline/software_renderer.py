@@ -328,7 +328,7 @@ class SoftwareRenderer:
             setup = setup_points(prims, vb, win, rect)
         elif prims.kind == KIND_LINE:
             setup = setup_lines(prims, win, rect)
-            if edges is not None:  # polygon edges: the polygon's facing and offset
+            if edges is not None:  # polygon edges: the polygon's offset
                 edges.apply(setup, win)
         else:
             setup = setup_triangles(

@@ -70,11 +70,11 @@ def compare(ours: list[np.ndarray], theirs: list[np.ndarray], tol: int, frac: fl
     return Verdict(ok, "; ".join(notes) or "identical", total_diff, total_max)
 
 
-def load_oracle() -> dict[str, dict]:
-    if not ORACLE.is_file():
+def load_oracle(path: Path = ORACLE) -> dict[str, dict]:
+    if not path.is_file():
         return {}
     out: dict[str, dict] = {}
-    with np.load(ORACLE, allow_pickle=False) as z:
+    with np.load(path, allow_pickle=False) as z:
         meta = json.loads(str(z["__meta__"]))
         for name, info in meta.items():
             out[name] = {
@@ -85,12 +85,12 @@ def load_oracle() -> dict[str, dict]:
     return out
 
 
-def save_oracle(entries: dict[str, dict]) -> None:
-    DATA.mkdir(parents=True, exist_ok=True)
+def save_oracle(entries: dict[str, dict], path: Path = ORACLE) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
     arrays = {}
     meta = {}
     for name, e in sorted(entries.items()):
         meta[name] = {"digest": e["digest"], "messages": e["messages"], "n": len(e["outputs"])}
         for i, a in enumerate(e["outputs"]):
             arrays[f"{name}/{i}"] = a
-    np.savez_compressed(ORACLE, __meta__=np.array(json.dumps(meta)), **arrays)
+    np.savez_compressed(path, __meta__=np.array(json.dumps(meta)), **arrays)

@@ -110,9 +110,18 @@ class Recorder:
                 self.outputs.append(np.array(args[6], copy=True))
             elif name in OUTPUT_QUERIES:
                 self.outputs.append(np.array([int(result)], dtype=np.int64))
+            if name == "getExtension" and result is not None:
+                return ExtensionRecorder(self, result)
             return result
 
         return call
+
+    def record_extension_call(self, ext: Any, method: str, args: tuple) -> Any:
+        """``ext.method(*args)`` on pywebgl, recorded as ["ext", [ext, method, *args]]."""
+        encoded = [self._encode(method, a) for a in args]
+        result = getattr(ext, method)(*args)
+        self.commands.append(["ext", [{"o": self._handles[id(ext)]}, method, *encoded]])
+        return result
 
     def _attribute_bindings(self, program: Any) -> list[list[Any]]:
         gl = self._gl
@@ -158,6 +167,21 @@ class Recorder:
                 raise TypeError(f"{name}: no typed array for {value.dtype}")
             return {"b": self._blob(np.ascontiguousarray(value).tobytes()), "k": kind}
         raise TypeError(f"{name}: cannot record a {type(value).__name__}")
+
+
+class ExtensionRecorder:
+    """An extension object of a recorded context: constants read through, method calls
+    forwarded and recorded (replayed on the browser's object of the same extension)."""
+
+    def __init__(self, recorder: Recorder, ext: Any) -> None:
+        self._recorder = recorder
+        self._ext = ext
+
+    def __getattr__(self, name: str) -> Any:
+        attr = getattr(self._ext, name)
+        if not callable(attr) or name.startswith("_"):
+            return attr
+        return lambda *args: self._recorder.record_extension_call(self._ext, name, args)
 
 
 def run_pywebgl(
@@ -225,7 +249,8 @@ window.runScene = (spec) => {
   for (const [name, raw, handle] of spec.cmds) {
     try {
       const args = raw.map(decode);
-      const result = gl[name].apply(gl, args);
+      const result = name === "ext"  // [extension object, method, ...arguments]
+        ? args[0][args[1]].apply(args[0], args.slice(2)) : gl[name].apply(gl, args);
       if (handle !== undefined) objects.set(handle, result);
       if (name === "readPixels") outputs.push(toB64(args[6]));
       else if (name === "getError" || name === "checkFramebufferStatus")
