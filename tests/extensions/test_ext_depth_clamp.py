@@ -124,3 +124,23 @@ def test_narrow_depth_range_clamps_before_the_test(path: str) -> None:
         assert (rows[:, passed, :3] == np.array(color[:3]) * 255).all(), j
         assert (rows[:, ~passed, :3] == [255, 0, 0]).all(), j
     assert (zc == 0.25).sum() == 8 and (zc == 0.75).sum() == 8  # the clamp is exercised
+
+
+def test_restored_context_forgets_the_extension_and_its_state() -> None:
+    """A restored context starts with default state and no extensions enabled (WebGL 1.0
+    section 5.15.3): DEPTH_CLAMP_EXT is an unknown cap again until getExtension."""
+    gl = context("numpy")
+    canvas = gl.canvas
+    canvas.addEventListener("webglcontextlost", lambda e: e.preventDefault())
+    ext = gl.getExtension("EXT_depth_clamp")
+    gl.enable(ext.DEPTH_CLAMP_EXT)
+    lose = gl.getExtension("WEBGL_lose_context")
+    lose.loseContext()
+    assert gl.isEnabled(DEPTH_CLAMP_EXT) is False  # lost: every is* query is false
+    lose.restoreContext()
+    canvas.process_pending_restore()
+    gl.getError()
+    gl.enable(DEPTH_CLAMP_EXT)
+    assert gl.getError() == gl.INVALID_ENUM
+    gl.getExtension("EXT_depth_clamp")
+    assert gl.isEnabled(DEPTH_CLAMP_EXT) is False
