@@ -163,6 +163,23 @@ def depth_clamp_depth_range(gl: Any) -> None:
                    [j % 2, 1 - j % 2, j / 3, 1], prog=prog)  # fmt: skip
 
 
+@scene(w=32, h=32, tol=0, note="exact: lines and points past near/far are kept and clamped")
+def depth_clamp_lines_points(gl: Any) -> None:
+    ext = gl.getExtension("EXT_depth_clamp")
+    clear(gl)
+    gl.enable(gl.DEPTH_TEST)
+    prog = program(gl, VS_COLOR, FS_COLOR)
+    gl.enable(ext.DEPTH_CLAMP_EXT)
+    color_draw(gl, gl.LINES, np.array([[-0.9, -0.9, -3, 1], [0.9, 0.5, 3, 1],
+                                      [-0.9, 0.2, 4, 1], [0.9, -0.7, 1.5, 2]], np.float32),
+               [0, 0, 1, 1], prog=prog)  # fmt: skip
+    color_draw(gl, gl.POINTS, np.array([[0.5, 0.5, -3, 1], [-0.5, 0.5, 5, 1]], np.float32),
+               [0, 1, 0, 1], psize=3, prog=prog)  # fmt: skip
+    gl.disable(ext.DEPTH_CLAMP_EXT)
+    gl.depthFunc(gl.LEQUAL)  # passes where the clamped depth is 1 (the far-plane pieces)
+    color_draw(gl, gl.TRIANGLES, quad(-1, -1, 1, 1, 1.0), [1, 0, 0, 1], prog=prog)
+
+
 # -- EXT_clip_control ------------------------------------------------------------------------------
 VS_FACING = """
 attribute vec4 a_pos; attribute vec4 a_col; varying vec4 v_col; uniform float u_ps;
