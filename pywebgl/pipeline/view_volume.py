@@ -9,7 +9,7 @@ EXT_clip_control (ARB_clip_control's rules, OpenGL 4.5 sections 13.5 and 13.6.1)
 * ZERO_TO_ONE_EXT: the view volume is 0 <= z_c <= w_c and z_w = (f - n) z_d + n.  With
   z'_c = 2 z_c - w_c the usual volume -w_c <= z'_c <= w_c and mapping
   ((f - n) / 2) z'_d + (n + f) / 2 give exactly that (float64, where both subtractions are
-  exact for float32 shader outputs).
+  exact for float32 shader outputs of similar magnitude).
 
 EXT_depth_clamp (ARB_depth_clamp): no clipping against the near and far planes
 (``without_near_far``), and each fragment's window z is clamped to the depth range before
