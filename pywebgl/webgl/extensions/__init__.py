@@ -56,7 +56,11 @@ class ExtensionObject:
 
 # getSupportedExtensions() order.  Chromium sorts its list alphabetically; so do we.
 _MODULES: tuple[str, ...] = (
+    "ext_blend_minmax",
+    "ext_clip_control",
+    "ext_depth_clamp",
     "ext_disjoint_timer_query",
+    "ext_polygon_offset_clamp",
     "ext_shader_texture_lod",
     "ext_srgb",
     "ext_texture_compression_rgtc",
@@ -79,6 +83,7 @@ _MODULES: tuple[str, ...] = (
     "webgl_debug_shaders",
     "webgl_depth_texture",
     "webgl_lose_context",
+    "webgl_polygon_mode",
 )
 
 
