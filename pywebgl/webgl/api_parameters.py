@@ -12,8 +12,8 @@ import numpy as np
 
 from pywebgl import limits
 from pywebgl.webgl import enums as E
-from pywebgl.webgl import texel_formats as TF
 from pywebgl.webgl import fixed_function_extensions as X
+from pywebgl.webgl import texel_formats as TF
 from pywebgl.webgl import validate as V
 
 
