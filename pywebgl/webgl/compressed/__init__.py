@@ -9,7 +9,8 @@ and ``decode(data, width, height) -> (height, width, 4)``, a pure function vecto
 blocks.  Decoding happens at upload (WebGL 1.0 section 5.14.8 names no way to read a
 compressed image back, so keeping only the decoded texels loses nothing observable).
 
-One module per family: ``s3tc`` (BC1-BC3), ``rgtc`` (BC4, BC5), ``etc`` (ETC1, ETC2, EAC).
+One module per family: ``s3tc`` (BC1-BC3), ``rgtc`` (BC4, BC5), ``etc`` (ETC1, ETC2, EAC),
+``bptc`` (BC6H, BC7), ``astc`` (ASTC LDR, every 2D footprint).
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pywebgl.webgl.compressed import etc, rgtc, s3tc
+from pywebgl.webgl.compressed import astc, bptc, etc, rgtc, s3tc
 
 __all__ = ["CompressedFormat", "FORMATS", "byte_length", "decode", "enabled_formats"]
 
@@ -93,10 +94,15 @@ def _table() -> dict[int, CompressedFormat]:
         (etc.COMPRESSED_SRGB8_ALPHA8_ETC2_EAC, "COMPRESSED_SRGB8_ALPHA8_ETC2_EAC", 16, e2,
          True, "unorm8", etc.decode_etc2_eac),
     ]  # fmt: skip
-    return {
+    table = {
         enum: CompressedFormat(name, 4, 4, nbytes, ext, srgb, kind, fn)
         for enum, name, nbytes, ext, srgb, kind, fn in rows
     }
+    for enum, name, srgb, kind, fn in bptc.ROWS:
+        table[enum] = CompressedFormat(name, 4, 4, 16, bptc.EXTENSION_NAME, srgb, kind, fn)
+    for enum, name, bw, bh, srgb, fn in astc.ROWS:
+        table[enum] = CompressedFormat(name, bw, bh, 16, astc.EXTENSION_NAME, srgb, "unorm8", fn)
+    return table
 
 
 FORMATS: dict[int, CompressedFormat] = _table()

@@ -529,3 +529,23 @@ def decode(data: np.ndarray, width: int, height: int, block_w: int = 4, block_h:
     img = out.reshape(by, bx, block_h, block_w, 4).transpose(0, 2, 1, 3, 4)
     img = img.reshape(by * block_h, bx * block_w, 4)
     return np.ascontiguousarray(img[:height, :width])
+
+
+# -- formats (WEBGL_compressed_texture_astc) ---------------------------------------------------
+EXTENSION_NAME = "WEBGL_compressed_texture_astc"
+RGBA_BASE, SRGB_BASE = 0x93B0, 0x93D0  # COMPRESSED_RGBA_ASTC_4x4_KHR, ..._SRGB8_ALPHA8_...
+
+
+def _decoder(block_w: int, block_h: int, srgb: bool):  # noqa: ANN202 - a decode function
+    def decode_footprint(data: np.ndarray, width: int, height: int) -> np.ndarray:
+        return decode(data, width, height, block_w, block_h, srgb)
+
+    return decode_footprint
+
+
+# enum, name, block width, block height, sRGB, decoder: the rows ``compressed.FORMATS`` adds.
+ROWS = tuple(
+    (base + k, f"COMPRESSED_{kind}_ASTC_{bw}x{bh}_KHR", bw, bh, srgb, _decoder(bw, bh, srgb))
+    for base, kind, srgb in ((RGBA_BASE, "RGBA", False), (SRGB_BASE, "SRGB8_ALPHA8", True))
+    for k, (bw, bh) in enumerate(FOOTPRINTS)
+)

@@ -355,3 +355,22 @@ def decode_bc6h_unsigned(data: np.ndarray, width: int, height: int) -> np.ndarra
 def decode_bc6h_signed(data: np.ndarray, width: int, height: int) -> np.ndarray:
     """Decode BC6H signed-float blocks to float32 RGBA (height, width, 4)."""
     return _decode_bc6h(data, width, height, signed=True)
+
+
+# -- formats (EXT_texture_compression_bptc) ----------------------------------------------------
+COMPRESSED_RGBA_BPTC_UNORM_EXT = 0x8E8C
+COMPRESSED_SRGB_ALPHA_BPTC_UNORM_EXT = 0x8E8D
+COMPRESSED_RGB_BPTC_SIGNED_FLOAT_EXT = 0x8E8E
+COMPRESSED_RGB_BPTC_UNSIGNED_FLOAT_EXT = 0x8E8F
+EXTENSION_NAME = "EXT_texture_compression_bptc"
+# enum, name, sRGB, output kind, decoder: the rows ``compressed.FORMATS`` adds (16-byte 4x4).
+ROWS = (
+    (COMPRESSED_RGBA_BPTC_UNORM_EXT, "COMPRESSED_RGBA_BPTC_UNORM_EXT", False, "unorm8",
+     decode_bc7),
+    (COMPRESSED_SRGB_ALPHA_BPTC_UNORM_EXT, "COMPRESSED_SRGB_ALPHA_BPTC_UNORM_EXT", True,
+     "unorm8", decode_bc7),
+    (COMPRESSED_RGB_BPTC_SIGNED_FLOAT_EXT, "COMPRESSED_RGB_BPTC_SIGNED_FLOAT_EXT", False,
+     "float32", decode_bc6h_signed),
+    (COMPRESSED_RGB_BPTC_UNSIGNED_FLOAT_EXT, "COMPRESSED_RGB_BPTC_UNSIGNED_FLOAT_EXT", False,
+     "float32", decode_bc6h_unsigned),
+)  # fmt: skip

@@ -56,9 +56,11 @@ class ExtensionObject:
 
 # getSupportedExtensions() order.  Chromium sorts its list alphabetically; so do we.
 _MODULES: tuple[str, ...] = (
+    "ext_texture_compression_bptc",
     "ext_texture_compression_rgtc",
     "oes_element_index_uint",
     "oes_standard_derivatives",
+    "webgl_compressed_texture_astc",
     "webgl_compressed_texture_etc",
     "webgl_compressed_texture_etc1",
     "webgl_compressed_texture_s3tc",
