@@ -356,7 +356,8 @@ class Session:
             if attr.startswith("_"):
                 continue
             member = getattr(ext, attr, None)
-            if isinstance(member, int) and not isinstance(member, bool) and attr.isupper():
+            # constants are upper case but for footprints such as ASTC's "4x4"
+            if isinstance(member, int) and not isinstance(member, bool) and attr[:1].isupper():
                 consts[attr] = member
             elif callable(member):
                 methods.append(attr)

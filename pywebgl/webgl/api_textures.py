@@ -311,7 +311,10 @@ class TextureAPI:
         t, tex = found
         if not self._check_format_type(f, ty, "texImage2D"):
             return
-        if ifmt not in F.FORMAT_COMPONENTS:
+        known = compressed_format(ifmt)
+        if ifmt not in F.FORMAT_COMPONENTS and not (
+            known is not None and self._extension_enabled(known.extension)
+        ):  # an enabled compressed format is a known enum: internalformat != format below
             self._error(E.INVALID_ENUM, "texImage2D: internalformat")
             return
         if not self._check_level_size(t, lvl, w, h, "texImage2D"):

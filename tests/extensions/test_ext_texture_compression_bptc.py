@@ -338,3 +338,13 @@ def test_bc7_texture_draws_its_decoded_texels():
     out = draw_texture(gl)
     np.testing.assert_array_equal(out, bptc.decode_bc7(data, 4, 4))
     assert out[0, 0, 0] == 1 and out[3, 3, 0] == 255  # e0 red 0|p, e1 red 127|p
+
+
+def test_teximage2d_refuses_an_enabled_compressed_internalformat(gl):
+    gl.bindTexture(gl.TEXTURE_2D, gl.createTexture())
+    args = (4, 4, 0, gl.RGBA, gl.UNSIGNED_BYTE, None)
+    gl.texImage2D(gl.TEXTURE_2D, 0, 0x8E8C, *args)
+    assert gl.getError() == gl.INVALID_ENUM  # extension not enabled: an unknown enum
+    ext = gl.getExtension("EXT_texture_compression_bptc")
+    gl.texImage2D(gl.TEXTURE_2D, 0, ext.COMPRESSED_RGBA_BPTC_UNORM_EXT, *args)
+    assert gl.getError() == gl.INVALID_OPERATION  # conformance: INVALID_VALUE or _OPERATION
