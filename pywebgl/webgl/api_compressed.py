@@ -13,10 +13,11 @@ reaches the level's edge (INVALID_OPERATION); ETC1 has no sub-image updates at a
 (OES_compressed_ETC1_RGB8_texture: INVALID_OPERATION).
 
 The upload is decoded at once (``pywebgl.webgl.compressed``) and the level keeps the decoded
-texels: ``TextureLevel.type`` is UNSIGNED_BYTE for formats decoding to uint8 RGBA and FLOAT
-for those decoding to float32 RGBA (signed RGTC, EAC R11/RG11), the storage kind a sampler
-reads.  texImage2D/texSubImage2D/copyTexSubImage2D and generateMipmap reject compressed
-levels (api_textures.py)."""
+texels as the storage contract says (``texel_formats.storage_kind``): uint8 RGBA, sRGB bytes
+for the sRGB formats, float32 RGBA for signed RGTC and EAC R11/RG11 (filterable without
+OES_texture_float_linear).  ``TextureLevel.type`` of a compressed level is
+``COMPRESSED_TYPE`` (0: compressed images have no pixel type).  texImage2D, texSubImage2D,
+copyTexSubImage2D and generateMipmap refuse compressed levels (api_textures.py)."""
 
 from __future__ import annotations
 
@@ -41,17 +42,16 @@ _ALIGNED_BASE = frozenset(
 _NO_SUB_IMAGE = frozenset({"WEBGL_compressed_texture_etc1"})
 
 
-def compressed_format(internal_format: int) -> C.CompressedFormat | None:
-    """The compressed format a level was uploaded with, None for an uncompressed level."""
-    return C.FORMATS.get(internal_format)
+COMPRESSED_TYPE = 0  # TextureLevel.type of a compressed level
 
 
 def _view_bytes(data: Any, fn: str) -> np.ndarray:
-    """An ArrayBufferView's bytes (any element type: the data is raw blocks)."""
+    """An ArrayBufferView's bytes (any element type: the data is raw blocks), not copied:
+    they are decoded before the call returns."""
     if isinstance(data, np.ndarray):
-        return np.frombuffer(np.ascontiguousarray(data).tobytes(), dtype=np.uint8)
+        return np.ascontiguousarray(data).reshape(-1).view(np.uint8)
     if isinstance(data, (bytes, bytearray, memoryview)):
-        return np.frombuffer(bytes(data), dtype=np.uint8)
+        return np.frombuffer(memoryview(data).cast("B"), dtype=np.uint8)
     raise TypeError(f"{fn}: data must be an ArrayBufferView")
 
 
@@ -97,9 +97,8 @@ class CompressedTextureAPI:
             self._error(E.OUT_OF_MEMORY, f"{fn}: out of texture memory")
             return
         texels = C.decode(ifmt, raw, w, h)
-        gl_type = E.FLOAT if fmt.kind == "float32" else E.UNSIGNED_BYTE
         self._flush_renderer()  # deferred draws may sample the old image
-        tex._faces[tex._face_index(t)][lvl] = TextureLevel(w, h, ifmt, gl_type, texels)
+        tex._faces[tex._face_index(t)][lvl] = TextureLevel(w, h, ifmt, COMPRESSED_TYPE, texels)
 
     def compressedTexSubImage2D(self: Any, target: int, level: int, xoffset: int, yoffset: int,
                                 width: int, height: int, format: int,  # noqa: A002
@@ -144,6 +143,14 @@ class CompressedTextureAPI:
         texels = C.decode(f, raw, w, h)
         self._flush_renderer()  # written in place: deferred draws must see the old texels
         lv.data[y : y + h, x : x + w] = texels
+
+    def _refuse_compressed(self: Any, level: TextureLevel, fn: str) -> bool:
+        """copyTexSubImage2D / generateMipmap on a compressed level: INVALID_OPERATION (ES
+        2.0.25 sections 3.7.3 and 3.7.11).  True when refused."""
+        if level.internal_format not in C.FORMATS:
+            return False
+        self._error(E.INVALID_OPERATION, f"{fn}: the level is compressed")
+        return True
 
     def _compressed_formats_enabled(self: Any) -> np.ndarray:
         """getParameter(COMPRESSED_TEXTURE_FORMATS): a Uint32Array of the enabled formats."""
