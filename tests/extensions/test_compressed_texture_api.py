@@ -20,6 +20,8 @@ EXTENSIONS = {
     "EXT_texture_compression_rgtc": [0x8DBB, 0x8DBC, 0x8DBD, 0x8DBE],
     "WEBGL_compressed_texture_etc1": [0x8D64],
     "WEBGL_compressed_texture_etc": list(range(0x9270, 0x927A)),
+    "EXT_texture_compression_bptc": [0x8E8C, 0x8E8D, 0x8E8E, 0x8E8F],
+    "WEBGL_compressed_texture_astc": list(range(0x93B0, 0x93BE)) + list(range(0x93D0, 0x93DE)),
 }
 BLOCK_ALIGNED = [f for n in ("WEBGL_compressed_texture_s3tc", "WEBGL_compressed_texture_s3tc_srgb",
                              "EXT_texture_compression_rgtc") for f in EXTENSIONS[n]]  # fmt: skip

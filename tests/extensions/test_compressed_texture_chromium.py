@@ -58,8 +58,15 @@ def test_pixels_match_chromium(fmt):
     ours = pywebgl_pixels(fmt).astype(int)
     theirs = load()[fmt].astype(int)
     diff = np.abs(ours - theirs)
-    if fmt in EAC11:
+    name = C.FORMATS[fmt].name
+    if fmt in EAC11 or "BPTC_UNSIGNED_FLOAT" in name or name.startswith("COMPRESSED_RGBA_ASTC"):
+        # EAC 11 bits, BC6H half floats, ASTC UNORM16: one step for the 8-bit rounding
         assert diff.max() <= 1
+    elif "SRGB8_ALPHA8_ASTC" in name:
+        # pywebgl keeps the top 8 bits of the sRGB value (KDFS "Weight Application") and
+        # decodes on sampling; SwiftShader lands a neighbouring sRGB code for a few texels,
+        # up to 2.3 linear steps near white
+        assert diff.max() <= 3
     else:
         assert diff.max() == 0, f"{int((diff.max(axis=-1) > 0).sum())} pixels differ"
 

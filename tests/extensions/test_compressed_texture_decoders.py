@@ -405,8 +405,9 @@ def test_every_format_decodes_any_bytes_to_its_kind():
         out = C.decode(enum, data, 9, 6)
         assert out.shape == (6, 9, 4), fmt.name
         assert out.dtype == (np.float32 if fmt.kind == "float32" else np.uint8), fmt.name
-        if fmt.kind == "float32":
-            assert np.isfinite(out).all() and (np.abs(out) <= 1).all()
+        if fmt.kind == "float32":  # normalized, but BC6H holds half floats (HDR)
+            bound = 65504 if "BPTC" in fmt.name else 1
+            assert np.isfinite(out).all() and (np.abs(out) <= bound).all(), fmt.name
         assert C.decode(enum, data[:0], 0, 0).shape == (0, 0, 4)
 
 
