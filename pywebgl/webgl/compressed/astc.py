@@ -14,6 +14,7 @@ section "Weight Application").
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -324,7 +325,8 @@ def _blue_contract(c: np.ndarray) -> np.ndarray:
     return out
 
 
-def _rgba(r, g, b, a) -> np.ndarray:  # noqa: ANN001 - arrays or scalars
+def _rgba(r: np.ndarray | int, g: np.ndarray | int, b: np.ndarray | int,
+          a: np.ndarray | int) -> np.ndarray:  # fmt: skip
     n = max(np.size(v) for v in (r, g, b, a))
     return np.stack([np.broadcast_to(v, (n,)) for v in (r, g, b, a)], axis=1).astype(np.int64)
 
@@ -536,7 +538,10 @@ EXTENSION_NAME = "WEBGL_compressed_texture_astc"
 RGBA_BASE, SRGB_BASE = 0x93B0, 0x93D0  # COMPRESSED_RGBA_ASTC_4x4_KHR, ..._SRGB8_ALPHA8_...
 
 
-def _decoder(block_w: int, block_h: int, srgb: bool):  # noqa: ANN202 - a decode function
+Decoder = Callable[[np.ndarray, int, int], np.ndarray]
+
+
+def _decoder(block_w: int, block_h: int, srgb: bool) -> Decoder:
     def decode_footprint(data: np.ndarray, width: int, height: int) -> np.ndarray:
         return decode(data, width, height, block_w, block_h, srgb)
 
