@@ -17,6 +17,7 @@ from pywebgl.webgl import enums as E
 from pywebgl.webgl import formats as F
 from pywebgl.webgl import texel_formats as TF
 from pywebgl.webgl import validate as V
+from pywebgl.webgl.compressed import FORMATS as COMPRESSED_FORMATS
 from pywebgl.webgl.objects import TextureLevel, WebGLTexture
 
 _PIXEL_STORE_BOOLS = {
@@ -320,7 +321,10 @@ class TextureAPI:
         t, tex = found
         if not self._check_format_type(f, ty, "texImage2D"):
             return
-        if ifmt not in TF.texture_formats(self):
+        known = COMPRESSED_FORMATS.get(ifmt)
+        if ifmt not in TF.texture_formats(self) and not (
+            known is not None and self._extension_enabled(known.extension)
+        ):  # an enabled compressed format is a known enum: internalformat != format below
             self._error(E.INVALID_ENUM, "texImage2D: internalformat")
             return
         if not self._check_level_size(t, lvl, w, h, "texImage2D"):
