@@ -47,3 +47,8 @@ RENDERER = "pywebgl software rasterizer (NumPy)"
 VERSION = "WebGL 1.0 (pywebgl)"
 SHADING_LANGUAGE_VERSION = "WebGL GLSL ES 1.0 (pywebgl)"
 
+
+# WEBGL_draw_buffers: colour attachment points and fragment outputs (SwiftShader's 8; the
+# extension requires at least 4, and MAX_COLOR_ATTACHMENTS >= MAX_DRAW_BUFFERS).
+MAX_DRAW_BUFFERS = 8
+MAX_COLOR_ATTACHMENTS = 8

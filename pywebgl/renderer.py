@@ -47,8 +47,26 @@ from pywebgl.glsl.interface import Executable
 
 
 @dataclass
+class ColorAttachment:
+    """One colour attachment a draw buffer writes: its storage and stored format.
+
+    ``data`` is uint8 (h, w, 4) for the 8-bit and packed formats and "SRGB8_ALPHA8" (the
+    sRGB-encoded bytes), float32 (h, w, 4) for "RGBA32F", "RGBA16F" and "RGB16F" (half float
+    values rounded to binary16 when stored)."""
+
+    data: np.ndarray
+    format: str
+
+
+@dataclass
 class RenderTarget:
-    """The attachments a draw/clear/read touches (default framebuffer or an FBO)."""
+    """The attachments a draw/clear/read touches (default framebuffer or an FBO).
+
+    ``color``/``color_format`` are COLOR_ATTACHMENT0 (what readPixels and copies read).
+    ``draw_buffers``, when not empty, is what draws and clears write instead: fragment output
+    i goes to ``draw_buffers[i]`` (None for a draw buffer set to NONE, WEBGL_draw_buffers).
+    Empty: the one draw buffer ``color``.
+    """
 
     width: int
     height: int
@@ -61,6 +79,25 @@ class RenderTarget:
     # "RGB5_A1"; the renderer quantises written colours to these bit depths.
     color_format: str = "RGBA8"
     is_default: bool = True
+    draw_buffers: list[ColorAttachment | None] = field(default_factory=list)
+
+    def outputs(self) -> list[ColorAttachment | None]:
+        """Fragment output i -> the attachment it writes (draw buffer 0 first)."""
+        if self.draw_buffers:
+            return self.draw_buffers
+        if self.color is None:
+            return []
+        return [ColorAttachment(self.color, self.color_format)]
+
+    def multi(self) -> bool:
+        """Whether the target needs the general colour path (pipeline/color_targets.py):
+        an explicit draw-buffer list, or a format the 8-bit paths do not store (float,
+        sRGB)."""
+        if self.draw_buffers:
+            return True
+        return self.color is not None and (
+            self.color.dtype != np.uint8 or self.color_format == "SRGB8_ALPHA8"
+        )
 
 
 @dataclass
@@ -174,6 +211,9 @@ class ClearRequest:
     depth_mask: bool = True
     stencil_write_mask: int = 0xFFFFFFFF  # front-face write mask (ES 2.0.25 section 4.2.3)
     dither: bool = True
+    # the clear colour as given, for float attachments (not clamped to [0, 1] there:
+    # WEBGL_color_buffer_float, EXT_color_buffer_half_float); None: ``color``
+    color_unclamped: tuple[float, float, float, float] | None = None
 
 
 class Renderer(Protocol):

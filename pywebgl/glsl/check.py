@@ -126,6 +126,11 @@ class Unit:
     may_discard: bool = False
     writes_point_size: bool = False
     writes_frag_data: bool = False
+    # WEBGL_draw_buffers: fragment outputs the shader defines (0 writes no colour; gl_FragData
+    # with GL_EXT_draw_buffers, or gl_FragColor broadcast with it, define all of them)
+    frag_outputs: int = 1
+    frag_data_size: int = 1  # gl_FragData's array size (gl_MaxDrawBuffers)
+    writes_frag_depth: bool = False  # EXT_frag_depth's gl_FragDepthEXT is written
     source_key: tuple = ()
     code: Any = None  # codegen product (set lazily)
     invariant_builtins: frozenset = frozenset()  # e.g. {"gl_Position"} (section 4.6.1)
@@ -209,8 +214,16 @@ class Checker:
         assert self.scope.parent is not None
         self.scope = self.scope.parent
 
+    def ext_on(self, glsl_name: str) -> bool:
+        """Whether ``#extension glsl_name`` enabled it (enable, require or warn)."""
+        beh = self.ext.get(glsl_name) or self.ext.get("all")
+        return beh in ("enable", "require", "warn")
+
     def _install_builtins(self) -> None:
         g = self.globals_scope
+        # EXT_draw_buffers: gl_MaxDrawBuffers and gl_FragData's size follow the directive
+        self.draw_buffers_on = self.stage == "fragment" and self.ext_on("GL_EXT_draw_buffers")
+        self.frag_data_size = limits.MAX_DRAW_BUFFERS if self.draw_buffers_on else 1
         g.precision = {"int": "highp" if self.stage == "vertex" else "mediump",
                        "sampler2D": "lowp", "samplerCube": "lowp"}
         if self.stage == "vertex":
@@ -232,7 +245,7 @@ class Checker:
             "gl_MaxCombinedTextureImageUnits": limits.MAX_COMBINED_TEXTURE_IMAGE_UNITS,
             "gl_MaxTextureImageUnits": limits.MAX_TEXTURE_IMAGE_UNITS,
             "gl_MaxFragmentUniformVectors": limits.MAX_FRAGMENT_UNIFORM_VECTORS,
-            "gl_MaxDrawBuffers": 1,
+            "gl_MaxDrawBuffers": self.frag_data_size,
         }
         import numpy as np
 
@@ -252,7 +265,21 @@ class Checker:
             var("gl_FrontFacing", "bool", "in", None)
             var("gl_PointCoord", "vec2", "in", "mediump")
             var("gl_FragColor", "vec4", "out", "mediump")
-            var("gl_FragData", "vec4", "out", "mediump", array=1)
+            var("gl_FragData", "vec4", "out", "mediump", array=self.frag_data_size)
+            if self.ext_on("GL_EXT_frag_depth"):  # EXT_frag_depth: highp where available
+                var("gl_FragDepthEXT", "float", "out", "highp")
+
+    def frag_output_count(self) -> int:
+        """How many draw buffers the shader writes: gl_FragData[0..size-1] when it uses
+        gl_FragData, all of them when gl_FragColor broadcasts (GL_EXT_draw_buffers enabled:
+        webgl-draw-buffers-broadcast-return), else 1 for gl_FragColor and 0 for neither."""
+        if self.stage != "fragment":
+            return 0
+        if "gl_FragData" in self.uses_frag_output:
+            return self.frag_data_size
+        if "gl_FragColor" in self.uses_frag_output:
+            return limits.MAX_DRAW_BUFFERS if self.draw_buffers_on else 1
+        return 0
 
     # -- names --------------------------------------------------------------------------
     def check_name(self, name: str, line: int) -> None:
@@ -454,6 +481,9 @@ class Checker:
                     may_discard=main.discards,
                     writes_point_size="gl_PointSize" in self.builtins_written(order),
                     writes_frag_data=bool(self.writes_frag_data_line),
+                    frag_outputs=self.frag_output_count(),
+                    frag_data_size=self.frag_data_size,
+                    writes_frag_depth="gl_FragDepthEXT" in self.builtins_written(order),
                     invariant_builtins=frozenset(
                         n for n, x in self.globals_scope.names.items()
                         if isinstance(x, Symbol) and x.builtin and x.invariant))

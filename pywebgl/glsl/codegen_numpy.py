@@ -1359,8 +1359,12 @@ def generate(unit: Any) -> Kernel:
             if name in used:
                 em(f"b_{name} = B[{name!r}]")
         em(f"b_gl_FragColor = {head.const(zero_value(Type('vec4')))}")
-        em(f"b_gl_FragData = {head.const(zero_value(Type('vec4', None, 1)))}")
+        size = unit.frag_data_size
+        em(f"b_gl_FragData = {head.const(zero_value(Type('vec4', None, size)))}")
         writable += ["b_gl_FragColor", "b_gl_FragData"]
+        if unit.writes_frag_depth:  # EXT_frag_depth
+            em(f"b_gl_FragDepthEXT = {head.const(zero_value(Type('float')))}")
+            writable.append("b_gl_FragDepthEXT")
     em("_D = False")
     body_lines: list[str] = []
     tmp = head.tmp
@@ -1378,7 +1382,12 @@ def generate(unit: Any) -> Kernel:
                      "'varyings': {" + ", ".join(out_items) + "}, 'discard': _D}")
     else:
         color = "b_gl_FragData[:, 0]" if unit.writes_frag_data else "b_gl_FragColor"
-        lines.append(f"    return {{'color': {color}, 'discard': _D}}")
+        extra = ""
+        if unit.writes_frag_data and unit.frag_data_size > 1:  # WEBGL_draw_buffers
+            extra += ", 'data': b_gl_FragData"
+        if unit.writes_frag_depth:
+            extra += ", 'depth': b_gl_FragDepthEXT"
+        lines.append(f"    return {{'color': {color}, 'discard': _D{extra}}}")
     source = "\n".join(lines) + "\n"
     ns = _helpers()
     ns.update(pool.values)

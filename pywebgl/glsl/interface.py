@@ -197,6 +197,10 @@ class VertexOutput:
 class FragmentOutput:
     color: np.ndarray  # (m, 4) float32, gl_FragColor / gl_FragData[0], unclamped
     kept: np.ndarray  # (m,) bool, False where the invocation executed `discard`
+    # WEBGL_draw_buffers: (m, 4) float32 per fragment output (gl_FragData[i]); None: one
+    # output, ``color`` (broadcast to every draw buffer when ``Executable.frag_outputs`` > 1)
+    data: list[np.ndarray] | None = None
+    depth: np.ndarray | None = None  # (m,) float32 gl_FragDepthEXT (EXT_frag_depth) or None
 
 
 class Executable(Protocol):
@@ -214,6 +218,10 @@ class Executable(Protocol):
     uses_front_facing: bool
     uses_point_coord: bool
     may_discard: bool
+    # optional (getattr with these defaults): fragment outputs the shader defines
+    # (WEBGL_draw_buffers; default 1) and whether it writes gl_FragDepthEXT (default False)
+    # frag_outputs: int
+    # writes_frag_depth: bool
 
     def run_vertex(
         self,

@@ -267,6 +267,8 @@ class ProgramExecutable:
         self.uses_front_facing = "gl_FrontFacing" in used
         self.uses_point_coord = "gl_PointCoord" in used
         self.may_discard = bool(fs_unit.may_discard)
+        self.frag_outputs = int(fs_unit.frag_outputs)  # WEBGL_draw_buffers
+        self.writes_frag_depth = bool(fs_unit.writes_frag_depth)  # EXT_frag_depth
         self._attr_plan = [(name, loc, t.size, bool(t.is_matrix)) for name, t, loc in attrs]
         self._attr_types = {name: t for name, t, _ in attrs}
         # (name, first column, end column, per-lane shape) of each fragment-shader varying
@@ -346,6 +348,14 @@ class ProgramExecutable:
         with np.errstate(all="ignore"):
             out = self.fs_kernel.fn(m, {}, uniforms, samplers, V, B, bool(quads))
         color = _color_lanes(out["color"], m, B)
+        data = None
+        if "data" in out:  # gl_FragData[i], (m | 1, N, 4)
+            fd = out["data"]
+            data = [_color_lanes(np.ascontiguousarray(fd[:, i]), m, B)
+                    for i in range(fd.shape[1])]
+        depth = None
+        if "depth" in out:
+            depth = np.array(np.broadcast_to(np.asarray(out["depth"], F32), (m,)))
         d = out["discard"]
         if d is False:
             kept = _all_kept(m)
@@ -353,7 +363,7 @@ class ProgramExecutable:
             kept = np.zeros(m, dtype=bool)
         else:
             kept = ~np.broadcast_to(d, (m,))
-        return FragmentOutput(color, np.ascontiguousarray(kept))
+        return FragmentOutput(color, np.ascontiguousarray(kept), data, depth)
 
 
 # ------------------------------------------------------------------------------ link --

@@ -66,7 +66,11 @@ from .lexer import (
 from .tokens import Diagnostic, PreprocessResult, Token, TokenKind
 
 # WebGL extension name (getExtension) -> GLSL #extension name / macro.
-SUPPORTED_EXTENSIONS: dict[str, str] = {"OES_standard_derivatives": "GL_OES_standard_derivatives"}
+SUPPORTED_EXTENSIONS: dict[str, str] = {
+    "OES_standard_derivatives": "GL_OES_standard_derivatives",
+    "WEBGL_draw_buffers": "GL_EXT_draw_buffers",
+    "EXT_frag_depth": "GL_EXT_frag_depth",
+}
 BEHAVIOURS = ("require", "enable", "warn", "disable")
 
 # Total tokens macro substitution may produce for one shader before we give up, and how deeply

@@ -48,7 +48,8 @@ class TargetViews:
         self.target = target
         self.width = target.width
         self.color = None
-        if target.color is not None and target.color.flags.c_contiguous:
+        if (target.color is not None and target.color.flags.c_contiguous
+                and target.color.dtype == np.uint8):
             self.color = target.color.reshape(-1).view(np.uint32)  # one 32-bit word per pixel
         self.depth = None
         self.stencil = None
@@ -57,6 +58,7 @@ class TargetViews:
         if target.stencil is not None and target.stencil_bits > 0:
             self.stencil = flat_view(target.stencil)
         self.smax = (1 << target.stencil_bits) - 1 if target.stencil_bits else 0
+        self.multi = target.multi()  # colour writes by pipeline/color_targets.py
 
     def _get(self, flat, full, pix):
         if flat is not None:
@@ -373,18 +375,24 @@ def apply_fragment_ops(
     zq: np.ndarray,
     front: np.ndarray,
     color: np.ndarray,
+    write=None,
 ) -> OpsResult:
     """Stencil, depth, blend and colour mask for fragments on distinct pixels ``pix``.
 
     ``zq`` is the fragment depth quantised to the depth buffer's bits; ``color`` float32
-    (k, 4) straight from the shader (clamped here, ES 2.0.25 section 3.8.2).
+    (k, 4) straight from the shader (clamped here, ES 2.0.25 section 3.8.2).  ``write``
+    replaces ``write_fragments`` for the fragments that pass (same arguments): the writes
+    to several draw buffers or float/sRGB attachments (``pipeline/color_targets.py``), with
+    ``color`` then (k, n, 4), one colour per draw buffer.
     """
+    if write is None:
+        write = write_fragments
     k = pix.shape[0]
     stencil_on = state.stencil_test and views.has_stencil
     depth_on = state.depth_test and views.has_depth
     if not (stencil_on or depth_on):  # every fragment passes: only the writes
         if k:
-            write_fragments(views, state, pix, zq, color)
+            write(views, state, pix, zq, color)
         passed = _all_true(k)
         return OpsResult(passed, passed)
     passed = np.ones(k, bool)
@@ -440,7 +448,7 @@ def apply_fragment_ops(
         sel = np.flatnonzero(passed)
         pix, zq, color = pix[sel], zq[sel], color[sel]
     if pix.shape[0]:
-        write_fragments(views, state, pix, zq, color)
+        write(views, state, pix, zq, color)
     return OpsResult(stencil_pass, passed)
 
 

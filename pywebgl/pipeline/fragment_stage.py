@@ -52,4 +52,10 @@ def shade_fragments(
     kept = out.kept
     if not (isinstance(kept, np.ndarray) and kept.dtype == np.bool_ and kept.shape == (m,)):
         kept = np.broadcast_to(np.asarray(kept, dtype=bool), (m,))
-    return FragmentOutput(color, kept)
+    data = out.data
+    if data is not None:  # WEBGL_draw_buffers: one (m, 4) float32 array per output
+        data = [np.broadcast_to(np.asarray(d, dtype=np.float32), (m, 4)) for d in data]
+    depth = out.depth
+    if depth is not None:  # EXT_frag_depth
+        depth = np.broadcast_to(np.asarray(depth, dtype=np.float32), (m,))
+    return FragmentOutput(color, kept, data, depth)

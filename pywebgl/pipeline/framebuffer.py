@@ -220,7 +220,7 @@ def flat_view(a: np.ndarray, last: int | None = None) -> np.ndarray | None:
     return v if np.shares_memory(v, a) else None
 
 
-def _rect(target: RenderTarget, request: ClearRequest) -> tuple[int, int, int, int]:
+def clear_rect(target: RenderTarget, request: ClearRequest) -> tuple[int, int, int, int]:
     x0, y0, x1, y1 = 0, 0, target.width, target.height
     if request.scissor.enabled:
         sx, sy, sw, sh = (int(v) for v in request.scissor.box)
@@ -234,7 +234,7 @@ def _rect(target: RenderTarget, request: ClearRequest) -> tuple[int, int, int, i
 _CLEAR_VALUES: dict[tuple, np.ndarray] = {}
 
 
-def _clear_color_value(color: tuple, fmt: str) -> np.ndarray:
+def clear_color_value(color: tuple, fmt: str) -> np.ndarray:
     key = ("color", color, fmt)
     v = _CLEAR_VALUES.get(key)
     if v is None:
@@ -260,11 +260,11 @@ def _clear_depth_value(depth: float, depth_bits: int) -> np.ndarray:
 
 def clear(target: RenderTarget, request: ClearRequest) -> None:
     """glClear (ES 2.0.25 section 4.2.3): scissor, colour mask, depth mask, stencil writemask."""
-    x0, y0, x1, y1 = _rect(target, request)
+    x0, y0, x1, y1 = clear_rect(target, request)
     if x1 <= x0 or y1 <= y0:
         return
     if request.color is not None and target.color is not None and any(request.color_mask):
-        value = _clear_color_value(tuple(request.color), target.color_format)
+        value = clear_color_value(tuple(request.color), target.color_format)
         region = target.color[y0:y1, x0:x1]
         mask = list(request.color_mask)
         if all(mask) and target.color.flags.c_contiguous:
@@ -303,7 +303,8 @@ def read_pixels(target: RenderTarget, x: int, y: int, width: int, height: int) -
         and (width > 0 and height > 0)
     ):  # wholly inside: one copy, no zero fill first
         return target.color[y0:y1, x0:x1].copy()
-    out = np.zeros((max(height, 0), max(width, 0), 4), np.uint8)
+    dtype = target.color.dtype if target.color is not None else np.uint8
+    out = np.zeros((max(height, 0), max(width, 0), 4), dtype)
     if target.color is None or width <= 0 or height <= 0:
         return out
     if x1 > x0 and y1 > y0:

@@ -40,8 +40,8 @@ import numpy as np
 from pywebgl.glsl import watchdog
 from pywebgl.glsl.interface import Sampler
 from pywebgl.glsl.watchdog import ShaderTimeout
+from pywebgl.pipeline import color_targets, gl
 from pywebgl.pipeline import compiled as compiled_kernels
-from pywebgl.pipeline import gl
 from pywebgl.pipeline.assemble import assemble
 from pywebgl.pipeline.batches import (
     KIND_LINE,
@@ -210,7 +210,10 @@ class SoftwareRenderer:
 
     def clear(self, target: RenderTarget, request: ClearRequest) -> None:
         self.flush()
-        fb_clear(target, request)
+        if target.multi():  # several draw buffers, float or sRGB attachments
+            color_targets.clear(target, request)
+        else:
+            fb_clear(target, request)
 
     def read_pixels(
         self, target: RenderTarget, x: int, y: int, width: int, height: int
@@ -390,6 +393,8 @@ class SoftwareRenderer:
             return None
         state = call.state
         exe = call.executable
+        if views.multi or getattr(exe, "writes_frag_depth", False):
+            return None  # the general colour writes / the shader's depth: layered
         has_color = views.target.color is not None and any(state.color_mask)
         if (state.blend and has_color) or exe.may_discard:
             return None
@@ -961,6 +966,14 @@ class SoftwareRenderer:
         pix = batch.py * width
         pix += batch.px
         front, color = batch.front_facing, out.color
+        if ctx.views.multi:  # one colour per draw buffer (pipeline/color_targets.py)
+            color = color_targets.stack_outputs(out, ctx.views.target, ctx.frag_outputs)
+        if out.depth is not None:  # EXT_frag_depth: the shader's depth, clamped to [0, 1]
+            z = np.fmin(np.fmax(out.depth, np.float32(0.0)), np.float32(1.0))
+            shader_zq = quantize_depth(z if sel is None else z.take(sel),
+                                       ctx.views.target.depth_bits)
+        else:
+            shader_zq = None
         if sel is not None:  # gathers of the live lanes; constants are rebuilt, not gathered
             k = sel.shape[0]
             if k == 0:
@@ -972,17 +985,20 @@ class SoftwareRenderer:
         k = pix.shape[0]
         if k == 0:
             return
-        if batch.z is not None:
+        if shader_zq is not None:
+            zq = shader_zq
+        elif batch.z is not None:
             z = batch.z if sel is None else batch.z.take(sel)
             zq = quantize_depth(z, ctx.views.target.depth_bits)
         else:  # no depth test: the depth value is never read (a read-only constant)
             zq = _const("zq0", k, (), np.int64, 0)
         state = ctx.call.state
+        write = color_targets.write_outputs if ctx.views.multi else None
         if distinct or single_primitive(batch.tri) is not None:  # one primitive: no overlaps
-            apply_fragment_ops(ctx.views, state, pix, zq, front, color)
+            apply_fragment_ops(ctx.views, state, pix, zq, front, color, write)
             return
         if self._distinct(pix, ctx.views.width * ctx.views.target.height):
-            apply_fragment_ops(ctx.views, state, pix, zq, front, color)
+            apply_fragment_ops(ctx.views, state, pix, zq, front, color, write)
             return
         # layers: rank each fragment among the earlier fragments on its pixel
         order = np.argsort(pix, kind="stable")
@@ -998,7 +1014,7 @@ class SoftwareRenderer:
         bounds = np.r_[0, np.cumsum(np.bincount(rank))]
         for r0, r1 in zip(bounds[:-1], bounds[1:], strict=False):
             i = by_rank[r0:r1]
-            apply_fragment_ops(ctx.views, state, pix[i], zq[i], front[i], color[i])
+            apply_fragment_ops(ctx.views, state, pix[i], zq[i], front[i], color[i], write)
 
 
 def disjoint_primitives(setup: PrimitiveSetup, win: WindowVertices) -> bool:
@@ -1073,6 +1089,7 @@ class _DrawContext:
         "disjoint",
         "defer",
         "claim",
+        "frag_outputs",
         "_color_state",
     )
 
@@ -1099,6 +1116,7 @@ class _DrawContext:
         self.depth_on = bool(call.state.depth_test and views.has_depth)
         self.disjoint = disjoint_primitives(setup, win)
         self.defer = False  # set when the draw's colour is deferred (SoftwareRenderer.flush)
+        self.frag_outputs = int(getattr(call.executable, "frag_outputs", 1))
         self.claim: tuple | None = None  # its winners (pixels, primitives, box) until flush
         self._color_state: FixedFunctionState | None = None
 

@@ -20,6 +20,7 @@ from pywebgl.renderer import (
     DrawCall,
     TextureSnapshot,
 )
+from pywebgl.webgl import draw_buffers as DB
 from pywebgl.webgl import enums as E
 from pywebgl.webgl import formats as F
 from pywebgl.webgl import validate as V
@@ -33,6 +34,8 @@ _INDEX_TYPES = {E.UNSIGNED_BYTE: np.dtype("u1"), E.UNSIGNED_SHORT: np.dtype("<u2
 _READ_FORMATS = frozenset({E.ALPHA, E.RGB, E.RGBA})
 _READ_TYPES = frozenset({E.UNSIGNED_BYTE, *F.PACKED_TYPES})  # FLOAT needs an extension
 _MAX_READ_BYTES = 1 << 31
+_FLOAT_READ_EXTS = frozenset({"WEBGL_color_buffer_float", "EXT_color_buffer_half_float",
+                              "OES_texture_float", "OES_texture_half_float"})
 
 
 def texture_snapshot(tex: WebGLTexture | None, sampler_type: int) -> TextureSnapshot:
@@ -167,6 +170,8 @@ class DrawAPI:
         ):
             self._error(E.INVALID_OPERATION, f"{fn}: front/back stencil settings differ")
             return None
+        if not self._draw_buffers_ok(link, target, fn):
+            return None
         if count == 0:
             # A draw of nothing is validated up to here (program, framebuffer, WebGL stencil
             # rule) and then skipped, as browsers do: conformance webgl-specific draws 0
@@ -183,6 +188,56 @@ class DrawAPI:
         if textures is None:
             return None
         return link, values, target, textures
+
+    def _reads_float(self: Any) -> bool:
+        """Whether the bound framebuffer's COLOR_ATTACHMENT0 is a float attachment."""
+        fb = self._framebuffers.framebuffer
+        att = fb._attachments.get(E.COLOR_ATTACHMENT0) if fb is not None else None
+        return att is not None and V.color_format_of(att, self._enabled_extensions) in (
+            "RGBA32F", "RGBA16F", "RGB16F")
+
+    def _read_pixels_float(self: Any, xi: int, yi: int, w: int, h: int, fmt: int, ty: int,
+                           pixels: Any) -> np.ndarray | None:
+        """readPixels of a float colour attachment (WEBGL_color_buffer_float,
+        EXT_color_buffer_half_float): RGBA/FLOAT into a Float32Array, values as stored."""
+        if (fmt, ty) != (E.RGBA, E.FLOAT) or not self._reads_float():
+            self._error(E.INVALID_OPERATION, "readPixels: RGBA/FLOAT reads float attachments "
+                        "only, and they read only as RGBA/FLOAT")
+            return None
+        if w < 0 or h < 0:
+            self._error(E.INVALID_VALUE, "readPixels: negative size")
+            return None
+        if pixels is not None and (not isinstance(pixels, np.ndarray)
+                                   or pixels.dtype != np.float32):
+            self._error(E.INVALID_OPERATION, "readPixels: pixels must be a Float32Array")
+            return None
+        target = self._framebuffer_target("readPixels")
+        if target is None:
+            return None
+        if pixels is not None and pixels.size < w * h * 4:
+            self._error(E.INVALID_OPERATION, "readPixels: pixels too small")
+            return None
+        block = _read_float_block(self, target, xi, yi, w, h)
+        if pixels is None:
+            return block
+        pixels.reshape(-1)[: w * h * 4] = block.reshape(-1)
+        return pixels
+
+    def _draw_buffers_ok(self: Any, link: Any, target: Any, fn: str) -> bool:
+        """WEBGL_draw_buffers: every active draw buffer needs a fragment output;
+        EXT_float_blend: blending into a 32-bit float attachment needs that extension."""
+        outputs = int(getattr(link.executable, "frag_outputs", 1))
+        if DB.missing_outputs(self, outputs):
+            self._error(E.INVALID_OPERATION, f"{fn}: active draw buffers with missing "
+                        "fragment shader outputs")
+            return False
+        if self._fixed.blend and not self._extension_enabled("EXT_float_blend") and any(
+            att is not None and att.format == "RGBA32F" for att in target.outputs()
+        ):
+            self._error(E.INVALID_OPERATION, f"{fn}: blending a 32-bit float attachment "
+                        "needs EXT_float_blend")
+            return False
+        return True
 
     @staticmethod
     def _active_locations(link: Any) -> list[int]:
@@ -208,11 +263,10 @@ class DrawAPI:
     def _sampler_snapshots(self: Any, link: Any, values: dict, fn: str) -> dict | None:
         units = self._textures
         fb = self._framebuffers.framebuffer
-        feedback = None
+        feedback: set[int] = set()  # textures attached to the framebuffer (any point)
         if fb is not None:
-            att = fb._attachments.get(E.COLOR_ATTACHMENT0)
-            if att is not None and isinstance(att.obj, WebGLTexture):
-                feedback = att.obj
+            feedback = {id(att.obj) for att in fb._attachments.values()
+                        if isinstance(att.obj, WebGLTexture)}
         cache: dict[tuple[int, int], TextureSnapshot] = {}
         out: dict[str, list[TextureSnapshot]] = {}
         for slot in link.uniforms:
@@ -222,7 +276,7 @@ class DrawAPI:
             for unit in values[slot.base_name].reshape(-1).tolist():
                 table = units.binding_2d if slot.gl_type == E.SAMPLER_2D else units.binding_cube
                 tex = table[unit]
-                if feedback is not None and tex is feedback:  # WebGL 1.0 section 6.27
+                if tex is not None and id(tex) in feedback:  # WebGL 1.0 section 6.27
                     self._error(E.INVALID_OPERATION, f"{fn}: texture feedback loop")
                     return None
                 key = (unit, slot.gl_type)
@@ -281,9 +335,12 @@ class DrawAPI:
         fmt, ty = V.to_int(format), V.to_int(type)
         if pixels is not None and not isinstance(pixels, (np.ndarray, bytearray)):
             raise TypeError("readPixels: pixels must be an ArrayBufferView (NumPy array)")
-        if fmt not in _READ_FORMATS or ty not in _READ_TYPES:
+        float_ok = ty == E.FLOAT and bool(self._enabled_extensions & _FLOAT_READ_EXTS)
+        if fmt not in _READ_FORMATS or (ty not in _READ_TYPES and not float_ok):
             self._error(E.INVALID_ENUM, "readPixels: format/type")
             return None
+        if float_ok or self._reads_float():  # float attachments read as RGBA/FLOAT only
+            return self._read_pixels_float(xi, yi, w, h, fmt, ty, pixels)
         if (fmt, ty) != (E.RGBA, E.UNSIGNED_BYTE):  # WebGL 1.0 section 5.14.12
             self._error(E.INVALID_OPERATION, "readPixels: only RGBA/UNSIGNED_BYTE")
             return None
@@ -345,6 +402,17 @@ class DrawAPI:
             if flat is None:
                 pixels_arr[...] = work.reshape(pixels_arr.shape)
         return pixels
+
+
+def _read_float_block(ctx: Any, target: Any, x: int, y: int, w: int, h: int) -> np.ndarray:
+    """float32 (h, w, 4) of a float colour attachment; outside it 0."""
+    out = np.zeros((h, w, 4), np.float32)
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + w, target.width), min(y + h, target.height)
+    if x1 > x0 and y1 > y0:
+        ctx._flush_renderer()
+        out[y0 - y : y1 - y, x0 - x : x1 - x] = target.color[y0:y1, x0:x1]
+    return out
 
 
 def _clamp_ref(ref: int) -> int:

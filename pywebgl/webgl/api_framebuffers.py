@@ -10,7 +10,8 @@ from typing import Any
 import numpy as np
 
 from pywebgl import limits
-from pywebgl.renderer import RenderTarget
+from pywebgl.renderer import ColorAttachment, RenderTarget
+from pywebgl.webgl import draw_buffers as DB
 from pywebgl.webgl import enums as E
 from pywebgl.webgl import validate as V
 from pywebgl.webgl.memory import storage_bytes
@@ -29,6 +30,10 @@ _RB_BITS = {
     E.DEPTH_COMPONENT16: (0, 0, 0, 0, 16, 0),
     E.STENCIL_INDEX8: (0, 0, 0, 0, 0, 8),
     E.DEPTH_STENCIL: (0, 0, 0, 0, 24, 8),
+    V.RGBA32F_EXT: (32, 32, 32, 32, 0, 0),  # WEBGL_color_buffer_float
+    V.RGBA16F_EXT: (16, 16, 16, 16, 0, 0),  # EXT_color_buffer_half_float
+    V.RGB16F_EXT: (16, 16, 16, 0, 0, 0),
+    V.SRGB8_ALPHA8_EXT: (8, 8, 8, 8, 0, 0),  # EXT_sRGB
 }
 
 
@@ -65,7 +70,8 @@ class FramebufferAPI:
         if t != E.RENDERBUFFER:
             self._error(E.INVALID_ENUM, "renderbufferStorage: target")
             return
-        if f not in V.RENDERBUFFER_FORMATS:
+        ext_format = V.ext_format(V.EXT_COLOR_RB, f, self._enabled_extensions)
+        if f not in V.RENDERBUFFER_FORMATS and ext_format is None:
             self._error(E.INVALID_ENUM, "renderbufferStorage: internalformat")
             return
         if w < 0 or h < 0 or w > limits.MAX_RENDERBUFFER_SIZE or h > limits.MAX_RENDERBUFFER_SIZE:
@@ -75,7 +81,9 @@ class FramebufferAPI:
         if rb is None:
             self._error(E.INVALID_OPERATION, "renderbufferStorage: no renderbuffer bound")
             return
-        per_pixel = ((4 if f in V.COLOR_RENDERABLE_RB else 0)
+        float_rb = ext_format is not None and ext_format != "SRGB8_ALPHA8"
+        per_pixel = ((4 if f in V.COLOR_RENDERABLE_RB or ext_format else 0)
+                     + (12 if float_rb else 0)
                      + (4 if f in (E.DEPTH_COMPONENT16, E.DEPTH_STENCIL) else 0)
                      + (1 if f in (E.STENCIL_INDEX8, E.DEPTH_STENCIL) else 0))
         if not self._storage.allows(w * h * per_pixel, storage_bytes(rb)):  # memory.py
@@ -85,10 +93,10 @@ class FramebufferAPI:
         rb._internal_format, rb._width, rb._height = f, w, h
         rb._color = rb._depth = rb._stencil = None
         # WebGL 1.0 section 4.1: new storage reads as 0 (alpha-less formats read alpha 1).
-        if f in V.COLOR_RENDERABLE_RB:
-            rb._color = np.zeros((h, w, 4), dtype=np.uint8)
+        if f in V.COLOR_RENDERABLE_RB or ext_format is not None:
+            rb._color = np.zeros((h, w, 4), dtype=np.float32 if float_rb else np.uint8)
             if _RB_BITS[f][3] == 0:
-                rb._color[..., 3] = 255
+                rb._color[..., 3] = 1.0 if float_rb else 255
         if f in (E.DEPTH_COMPONENT16, E.DEPTH_STENCIL):
             rb._depth = np.zeros((h, w), dtype=np.float32)
         if f in (E.STENCIL_INDEX8, E.DEPTH_STENCIL):
@@ -126,7 +134,7 @@ class FramebufferAPI:
         if t != E.FRAMEBUFFER:
             self._error(E.INVALID_ENUM, f"{fn}: target")
             return None
-        if a not in V.ATTACHMENT_POINTS:
+        if not DB.attachment_point_ok(self, a):
             self._error(E.INVALID_ENUM, f"{fn}: attachment")
             return None
         fb = self._framebuffers.framebuffer
@@ -154,8 +162,10 @@ class FramebufferAPI:
             return
         if not self._check_object(texture, WebGLTexture, "texture", bind=True):
             return
-        if lvl != 0:  # ES 2.0.25 section 4.4.3
-            self._error(E.INVALID_VALUE, "framebufferTexture2D: level must be 0")
+        if lvl != 0 and not (  # ES 2.0.25 section 4.4.3; OES_fbo_render_mipmap: any level
+            self._extension_enabled("OES_fbo_render_mipmap") and 0 <= lvl <= _max_level(tt)
+        ):
+            self._error(E.INVALID_VALUE, "framebufferTexture2D: level")
             return
         want = E.TEXTURE_2D if tt == E.TEXTURE_2D else E.TEXTURE_CUBE_MAP
         if texture._target != want:
@@ -191,7 +201,9 @@ class FramebufferAPI:
             self._error(E.INVALID_ENUM, "checkFramebufferStatus: target")
             return 0
         fb = self._framebuffers.framebuffer
-        return E.FRAMEBUFFER_COMPLETE if fb is None else V.framebuffer_status(fb)
+        if fb is None:
+            return E.FRAMEBUFFER_COMPLETE
+        return V.framebuffer_status(fb, self._enabled_extensions)
 
     def getFramebufferAttachmentParameter(
         self: Any, target: int, attachment: int, pname: int
@@ -208,6 +220,10 @@ class FramebufferAPI:
             return E.TEXTURE if isinstance(att.obj, WebGLTexture) else E.RENDERBUFFER
         if p == E.FRAMEBUFFER_ATTACHMENT_OBJECT_NAME and att is not None:
             return att.obj
+        if att is not None:
+            found, value = self._attachment_format_query(a, att, p)
+            if found:
+                return value
         if att is not None and isinstance(att.obj, WebGLTexture):
             if p == E.FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL:
                 return att.level
@@ -218,6 +234,25 @@ class FramebufferAPI:
         self._error(E.INVALID_ENUM, "getFramebufferAttachmentParameter: pname")
         return None
 
+    def _attachment_format_query(self: Any, point: int, att: Attachment, p: int) -> tuple:
+        """(True, value) for FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE_EXT (WEBGL_color_buffer_float,
+        EXT_color_buffer_half_float) and FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING_EXT (EXT_sRGB)
+        when their extension is enabled; the component type of a DEPTH_STENCIL_ATTACHMENT is
+        INVALID_OPERATION (ES 3.0 section 6.1.13: it has two)."""
+        exts = self._enabled_extensions
+        if p == COMPONENT_TYPE and exts & {"WEBGL_color_buffer_float",
+                                            "EXT_color_buffer_half_float"}:
+            if point == E.DEPTH_STENCIL_ATTACHMENT:
+                self._error(E.INVALID_OPERATION, "getFramebufferAttachmentParameter: the "
+                            "component type of a depth-stencil attachment")
+                return True, None
+            fmt = V.color_format_of(att, exts) if DB.color_point_index(point) is not None else None
+            return True, E.FLOAT if fmt in ("RGBA32F", "RGBA16F", "RGB16F") else UNSIGNED_NORMALIZED
+        if p == COLOR_ENCODING and "EXT_sRGB" in exts:
+            srgb = V.color_format_of(att, exts) == "SRGB8_ALPHA8"
+            return True, SRGB_EXT if srgb else LINEAR
+        return False, None
+
     # -- render targets -----------------------------------------------------------------------
     def _framebuffer_target(self: Any, fn: str) -> RenderTarget | None:
         """The current framebuffer as a RenderTarget; INVALID_FRAMEBUFFER_OPERATION if
@@ -225,41 +260,82 @@ class FramebufferAPI:
         fb = self._framebuffers.framebuffer
         if fb is None:
             return self._default_target()
-        if V.framebuffer_status(fb) != E.FRAMEBUFFER_COMPLETE:
+        exts = self._enabled_extensions
+        if V.framebuffer_status(fb, exts) != E.FRAMEBUFFER_COMPLETE:
             self._error(E.INVALID_FRAMEBUFFER_OPERATION, f"{fn}: framebuffer incomplete")
             return None
-        return _fbo_target(fb)
+        return _fbo_target(fb, exts)
 
 
-def _fbo_target(fb: WebGLFramebuffer) -> RenderTarget:
+COMPONENT_TYPE = 0x8211  # FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE_EXT
+UNSIGNED_NORMALIZED = 0x8C17  # UNSIGNED_NORMALIZED_EXT
+COLOR_ENCODING = 0x8210  # FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING_EXT
+SRGB_EXT = 0x8C40
+LINEAR = 0x2601
+
+
+def _max_level(tex_target: int) -> int:
+    """The highest mip level of a texture image target (log2 of the maximum size)."""
+    cube = tex_target != E.TEXTURE_2D
+    size = limits.MAX_CUBE_MAP_TEXTURE_SIZE if cube else limits.MAX_TEXTURE_SIZE
+    return size.bit_length() - 1
+
+
+def _color_attachment(att: Attachment, exts: Any) -> ColorAttachment:
+    obj = att.obj
+    fmt = V.color_format_of(att, exts)
+    assert fmt is not None
+    if isinstance(obj, WebGLTexture):
+        lv = obj._level(att.tex_target, att.level)
+        assert lv is not None
+        return ColorAttachment(lv.data, fmt)
+    return ColorAttachment(obj._color, fmt)
+
+
+def _fbo_target(fb: WebGLFramebuffer, exts: Any = frozenset()) -> RenderTarget:
     color = depth = stencil = None
     color_format = "RGBA8"
     depth_bits = stencil_bits = 0
     width = height = 0
+    colors: dict[int, ColorAttachment] = {}
     for point, att in fb._attachments.items():
         obj = att.obj
         size = V.attachment_size(att)
         assert size is not None
         width, height = size
-        if point == E.COLOR_ATTACHMENT0:
-            if isinstance(obj, WebGLTexture):
-                lv = obj._level(att.tex_target, att.level)
-                assert lv is not None
-                color = lv.data
-                color_format = V.COLOR_RENDERABLE_TEXTURE[(lv.internal_format, lv.type)]
-            else:
-                color = obj._color
-                color_format = V.COLOR_RENDERABLE_RB[obj._internal_format]
+        index = DB.color_point_index(point)
+        if index is not None:
+            colors[index] = _color_attachment(att, exts)
+        elif isinstance(obj, WebGLTexture):  # WEBGL_depth_texture: the level's arrays
+            lv = obj._level(att.tex_target, att.level)
+            assert lv is not None
+            depth = lv.data
+            depth_bits = V.DEPTH_TEXTURES[(lv.internal_format, lv.type)][1]
+            level_stencil = getattr(lv, "stencil", None)
+            if level_stencil is not None:
+                stencil, stencil_bits = level_stencil, 8
         else:
-            assert isinstance(obj, WebGLRenderbuffer)
             if obj._depth is not None:
                 depth = obj._depth
                 depth_bits = _RB_BITS[obj._internal_format][4]
             if obj._stencil is not None:
                 stencil = obj._stencil
                 stencil_bits = 8
+    if 0 in colors:
+        color, color_format = colors[0].data, colors[0].format
+    draw_buffers: list[ColorAttachment | None] = []
+    bufs = fb._draw_buffers
+    if bufs != [E.COLOR_ATTACHMENT0] or any(i > 0 for i in colors):
+        # the i-th draw buffer writes COLOR_ATTACHMENTi (drawBuffersWEBGL allows no other)
+        draw_buffers = [colors.get(i) if b != E.NONE else None for i, b in enumerate(bufs)]
+        while draw_buffers and draw_buffers[-1] is None:
+            draw_buffers.pop()
+        if not draw_buffers:
+            draw_buffers = [None]
+        elif len(draw_buffers) == 1 and draw_buffers[0] is not None:
+            draw_buffers = []  # just COLOR_ATTACHMENT0: the single-buffer path
     return RenderTarget(
         width=width, height=height, color=color, depth=depth, stencil=stencil,
         depth_bits=depth_bits, stencil_bits=stencil_bits, color_format=color_format,
-        is_default=False,
+        is_default=False, draw_buffers=draw_buffers,
     )  # fmt: skip

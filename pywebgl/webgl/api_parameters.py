@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from pywebgl import limits
+from pywebgl.webgl import draw_buffers as DB
 from pywebgl.webgl import enums as E
 from pywebgl.webgl import validate as V
 
@@ -26,7 +27,9 @@ def _i32(*values: int) -> np.ndarray:
 def _bits(ctx: Any, index: int) -> int:
     """RED/GREEN/BLUE/ALPHA/DEPTH/STENCIL_BITS of the current framebuffer."""
     fb = ctx._framebuffers.framebuffer
-    if fb is not None and V.framebuffer_status(fb) != E.FRAMEBUFFER_COMPLETE:
+    if fb is not None and V.framebuffer_status(fb, ctx._enabled_extensions) != (
+        E.FRAMEBUFFER_COMPLETE
+    ):
         return 0
     target = ctx._framebuffer_target("getParameter") if fb is not None else ctx._default_target()
     from pywebgl.webgl.formats import COLOR_FORMAT_BITS
@@ -145,6 +148,9 @@ class ParameterAPI:
             and self._extension_enabled("OES_standard_derivatives")
         ):
             return self._hints.fragment_shader_derivative
+        found, value = DB.parameter(self, p)
+        if found:
+            return value
         getter = PARAMETERS.get(p)
         if getter is None:
             self._error(E.INVALID_ENUM, f"getParameter: unknown pname {E.enum_name(p)}")

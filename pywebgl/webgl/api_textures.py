@@ -427,7 +427,10 @@ class TextureAPI:
         x1, y1 = min(x + w, target.width), min(y + h, target.height)
         inside = (slice(y0 - y, max(y1 - y, y0 - y)), slice(x0 - x, max(x1 - x, x0 - x)))
         if x1 > x0 and y1 > y0:
-            out[inside] = self.renderer.read_pixels(target, x0, y0, x1 - x0, y1 - y0)
+            block = self.renderer.read_pixels(target, x0, y0, x1 - x0, y1 - y0)
+            if block.dtype != np.uint8:  # a float attachment: to the 8-bit texture (clamped)
+                block = np.rint(np.clip(np.nan_to_num(block), 0.0, 1.0) * 255.0)
+            out[inside] = block
         return out, target.color_format, inside
 
     def _feedback_texture(self: Any, tex: WebGLTexture, face_target: int, level: int) -> bool:

@@ -234,6 +234,8 @@ class WebGLRenderingContext(
             stencil_bits=STENCIL_BITS if self._stencil is not None else 0,
             color_format="RGBA8" if self._attributes.alpha else "RGB8",
             is_default=True,
+            # WEBGL_draw_buffers: drawBuffersWEBGL([NONE]) on the drawing buffer
+            draw_buffers=[] if self._framebuffers.default_draw_buffer else [None],
         )
 
     def _mark_default_dirty(self, target: RenderTarget) -> None:

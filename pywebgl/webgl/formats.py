@@ -193,6 +193,11 @@ COLOR_FORMAT_BITS = {
     "RGBA4": (4, 4, 4, 4),
     "RGB565": (5, 6, 5, 0),
     "RGB5_A1": (5, 5, 5, 1),
+    # extension attachments (pywebgl/pipeline/color_targets.py)
+    "RGBA32F": (32, 32, 32, 32),
+    "RGBA16F": (16, 16, 16, 16),
+    "RGB16F": (16, 16, 16, 0),
+    "SRGB8_ALPHA8": (8, 8, 8, 8),
 }
 
 

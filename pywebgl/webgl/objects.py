@@ -128,6 +128,9 @@ class WebGLFramebuffer(WebGLObject):
         # attachment point enum -> Attachment (COLOR_ATTACHMENT0, DEPTH_ATTACHMENT,
         # STENCIL_ATTACHMENT, DEPTH_STENCIL_ATTACHMENT: four distinct points in WebGL 1.0, 6.6)
         self._attachments: dict[int, Attachment] = {}
+        # WEBGL_draw_buffers: draw buffer i -> COLOR_ATTACHMENTi or NONE (EXT_draw_buffers:
+        # initially COLOR_ATTACHMENT0 for buffer 0, NONE for the others)
+        self._draw_buffers: list[int] = [E.COLOR_ATTACHMENT0]
 
 
 class WebGLShader(WebGLObject):

@@ -128,6 +128,7 @@ class PixelStore:
 class FramebufferBindings:
     framebuffer: WebGLFramebuffer | None = None  # None = the default (drawing buffer)
     renderbuffer: WebGLRenderbuffer | None = None
+    default_draw_buffer: int = 0x0405  # BACK or NONE (WEBGL_draw_buffers, drawing buffer)
 
 
 @dataclass

@@ -287,31 +287,94 @@ def attachment_size(att: Attachment) -> tuple[int, int] | None:
     return None if lv is None else (lv.width, lv.height)
 
 
-def framebuffer_status(fb: WebGLFramebuffer) -> int:
-    """checkFramebufferStatus for a framebuffer object."""
+# Formats extensions make colour-renderable: (format, type) or renderbuffer internal format ->
+# (stored format string, the extensions any one of which enables it).  OES_texture_float
+# and OES_texture_half_float imply rendering to their textures in WebGL 1 implementations
+# that allow it (WEBGL_color_buffer_float / EXT_color_buffer_half_float, "Issues"), as
+# Chromium does.
+HALF_FLOAT_OES = 0x8D61
+SRGB_ALPHA_EXT = 0x8C42
+RGBA32F_EXT = 0x8814
+RGBA16F_EXT = 0x881A
+RGB16F_EXT = 0x881B
+SRGB8_ALPHA8_EXT = 0x8C43
+UNSIGNED_INT_24_8_WEBGL = 0x84FA
+_FLOAT_EXTS = ("WEBGL_color_buffer_float", "OES_texture_float")
+_HALF_EXTS = ("EXT_color_buffer_half_float", "OES_texture_half_float")
+EXT_COLOR_TEXTURE = {
+    (E.RGBA, E.FLOAT): ("RGBA32F", _FLOAT_EXTS),
+    (E.RGBA, HALF_FLOAT_OES): ("RGBA16F", _HALF_EXTS),
+    (E.RGB, HALF_FLOAT_OES): ("RGB16F", _HALF_EXTS),
+    (SRGB_ALPHA_EXT, E.UNSIGNED_BYTE): ("SRGB8_ALPHA8", ("EXT_sRGB",)),
+}
+EXT_COLOR_RB = {
+    RGBA32F_EXT: ("RGBA32F", ("WEBGL_color_buffer_float",)),
+    RGBA16F_EXT: ("RGBA16F", ("EXT_color_buffer_half_float",)),
+    RGB16F_EXT: ("RGB16F", ("EXT_color_buffer_half_float",)),
+    SRGB8_ALPHA8_EXT: ("SRGB8_ALPHA8", ("EXT_sRGB",)),
+}
+# WEBGL_depth_texture: (format, type) of a depth texture -> (attachment point, depth bits)
+DEPTH_TEXTURES = {
+    (E.DEPTH_COMPONENT, E.UNSIGNED_SHORT): (E.DEPTH_ATTACHMENT, 16),
+    (E.DEPTH_COMPONENT, E.UNSIGNED_INT): (E.DEPTH_ATTACHMENT, 24),
+    (E.DEPTH_STENCIL, UNSIGNED_INT_24_8_WEBGL): (E.DEPTH_STENCIL_ATTACHMENT, 24),
+}
+
+
+def ext_format(table: dict, key: Any, exts: Any) -> str | None:
+    entry = table.get(key)
+    if entry is None or not any(e in exts for e in entry[1]):
+        return None
+    return entry[0]
+
+
+def color_format_of(att: Attachment, exts: Any = frozenset()) -> str | None:
+    """The stored format string of a colour attachment, None if not colour-renderable."""
+    obj = att.obj
+    if isinstance(obj, WebGLRenderbuffer):
+        f = obj._internal_format
+        return COLOR_RENDERABLE_RB.get(f) or ext_format(EXT_COLOR_RB, f, exts)
+    lv = obj._level(att.tex_target, att.level)
+    if lv is None:
+        return None
+    key = (lv.internal_format, lv.type)
+    return COLOR_RENDERABLE_TEXTURE.get(key) or ext_format(EXT_COLOR_TEXTURE, key, exts)
+
+
+def _depth_point_ok(point: int, att: Attachment, exts: Any) -> bool:
+    obj = att.obj
+    if isinstance(obj, WebGLRenderbuffer):
+        return obj._internal_format == DEPTH_STENCIL_POINT_FORMATS[point]
+    lv = obj._level(att.tex_target, att.level)
+    if lv is None or "WEBGL_depth_texture" not in exts:
+        return False
+    entry = DEPTH_TEXTURES.get((lv.internal_format, lv.type))
+    return entry is not None and entry[0] == point
+
+
+def framebuffer_status(fb: WebGLFramebuffer, exts: Any = frozenset()) -> int:
+    """checkFramebufferStatus for a framebuffer object (ES 2.0.25 section 4.4.5, WebGL 1.0
+    section 6.6); ``exts``: the context's enabled extensions (formats they make renderable,
+    WEBGL_draw_buffers' colour points, WEBGL_depth_texture)."""
     atts = fb._attachments
     if not atts:
         return E.FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT
     sizes = []
+    images: set[tuple] = set()
     for point, att in atts.items():
         size = attachment_size(att)
         if size is None or size[0] == 0 or size[1] == 0:
             return E.FRAMEBUFFER_INCOMPLETE_ATTACHMENT
-        obj = att.obj
-        if point == E.COLOR_ATTACHMENT0:
-            if isinstance(obj, WebGLRenderbuffer):
-                if obj._internal_format not in COLOR_RENDERABLE_RB:
-                    return E.FRAMEBUFFER_INCOMPLETE_ATTACHMENT
-            else:
-                lv = obj._level(att.tex_target, att.level)
-                assert lv is not None
-                if (lv.internal_format, lv.type) not in COLOR_RENDERABLE_TEXTURE:
-                    return E.FRAMEBUFFER_INCOMPLETE_ATTACHMENT
-        else:
-            if not isinstance(obj, WebGLRenderbuffer):
-                return E.FRAMEBUFFER_INCOMPLETE_ATTACHMENT  # no depth textures in WebGL 1.0
-            if obj._internal_format != DEPTH_STENCIL_POINT_FORMATS[point]:
+        if point in DEPTH_STENCIL_POINT_FORMATS:
+            if not _depth_point_ok(point, att, exts):
                 return E.FRAMEBUFFER_INCOMPLETE_ATTACHMENT
+        elif color_format_of(att, exts) is None:
+            return E.FRAMEBUFFER_INCOMPLETE_ATTACHMENT
+        else:  # one image on two colour points (EXT_draw_buffers: unsupported)
+            image = (id(att.obj), att.tex_target, att.level)
+            if image in images:
+                return E.FRAMEBUFFER_UNSUPPORTED
+            images.add(image)
         sizes.append(size)
     depthish = sum(p in atts for p in DEPTH_STENCIL_POINT_FORMATS)
     if depthish > 1:

@@ -56,8 +56,14 @@ class ExtensionObject:
 
 # getSupportedExtensions() order.  Chromium sorts its list alphabetically; so do we.
 _MODULES: tuple[str, ...] = (
+    "ext_color_buffer_half_float",
+    "ext_float_blend",
+    "ext_frag_depth",
     "oes_element_index_uint",
+    "oes_fbo_render_mipmap",
     "oes_standard_derivatives",
+    "webgl_color_buffer_float",
+    "webgl_draw_buffers",
     "webgl_lose_context",
 )
 

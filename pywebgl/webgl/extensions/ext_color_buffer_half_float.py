@@ -1,0 +1,18 @@
+"""EXT_color_buffer_half_float: RGBA16F_EXT / RGB16F_EXT renderbuffers and RGBA or RGB
+HALF_FLOAT_OES textures as colour attachments; stored values are rounded to binary16,
+fragment colours are not clamped, readPixels reads RGBA/FLOAT, and
+FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE_EXT answers FLOAT for them."""
+
+from __future__ import annotations
+
+from pywebgl.webgl.extensions import Extension, ExtensionObject
+
+
+class EXT_color_buffer_half_float(ExtensionObject):  # noqa: N801 - the extension's WebGL name
+    RGBA16F_EXT = 0x881A
+    RGB16F_EXT = 0x881B
+    FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE_EXT = 0x8211
+    UNSIGNED_NORMALIZED_EXT = 0x8C17
+
+
+EXTENSION = Extension("EXT_color_buffer_half_float", EXT_color_buffer_half_float)
