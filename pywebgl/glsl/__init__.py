@@ -99,7 +99,7 @@ def _compile(source: str, stage: str, extensions: frozenset[str], key: tuple) ->
         locate(source, sink.diags)
         return CompiledShader(stage, False, compile_log(sink.diags))
     sink.line_strings = tree.line_strings
-    unit, checker = check(tree, stage, dict(pp.extensions), sink)
+    unit, checker = check(tree, stage, dict(pp.extensions), sink, extensions)
     attrs, unis, vars_ = checker.interface_info()
     if unit is None or sink.errors:
         return CompiledShader(stage, False, compile_log(sink.diags), attrs, unis, vars_)

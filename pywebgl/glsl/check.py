@@ -177,7 +177,9 @@ class _Abort(Exception):
 
 
 class Checker:
-    def __init__(self, stage: str, extensions: dict[str, str], sink: Sink) -> None:
+    def __init__(self, stage: str, extensions: dict[str, str], sink: Sink,
+                 enabled: frozenset[str] = frozenset()) -> None:
+        self.context_extensions = enabled
         self.stage = stage
         self.ext = extensions
         self.sink = sink
@@ -221,9 +223,14 @@ class Checker:
 
     def _install_builtins(self) -> None:
         g = self.globals_scope
-        # EXT_draw_buffers: gl_MaxDrawBuffers and gl_FragData's size follow the directive
+        # WEBGL_draw_buffers: gl_MaxDrawBuffers (and gl_FragData's size) is MAX_DRAW_BUFFERS
+        # once the context enabled the extension, fixed at compile time (conformance
+        # webgl-draw-buffers: no directive needed); gl_FragData[i > 0] and the broadcast of
+        # gl_FragColor need the shader's #extension GL_EXT_draw_buffers
         self.draw_buffers_on = self.stage == "fragment" and self.ext_on("GL_EXT_draw_buffers")
-        self.frag_data_size = limits.MAX_DRAW_BUFFERS if self.draw_buffers_on else 1
+        self.frag_data_size = 1
+        if self.draw_buffers_on or "WEBGL_draw_buffers" in self.context_extensions:
+            self.frag_data_size = limits.MAX_DRAW_BUFFERS
         g.precision = {"int": "highp" if self.stage == "vertex" else "mediump",
                        "sampler2D": "lowp", "samplerCube": "lowp"}
         if self.stage == "vertex":
@@ -276,7 +283,7 @@ class Checker:
         if self.stage != "fragment":
             return 0
         if "gl_FragData" in self.uses_frag_output:
-            return self.frag_data_size
+            return self.frag_data_size if self.draw_buffers_on else 1
         if "gl_FragColor" in self.uses_frag_output:
             return limits.MAX_DRAW_BUFFERS if self.draw_buffers_on else 1
         return 0
@@ -1344,6 +1351,14 @@ class Checker:
             self.err(e.line, "[", f"'{bt}' cannot be indexed (only arrays, vectors and "
                      "matrices can)")
             return None
+        frag_data = (isinstance(e.base, ast.Ident) and e.base.name == "gl_FragData"
+                     and bt.is_array)
+        if frag_data and not self.draw_buffers_on and (
+            e.index.const is None or int(e.index.const.reshape(-1)[0]) != 0
+        ):  # ANGLE: without GL_EXT_draw_buffers only gl_FragData[0]
+            self.err(e.line, "[", "array index for gl_FragData must be zero when "
+                     "GL_EXT_draw_buffers is disabled")
+            return None
         if e.index.const is not None:
             k = int(e.index.const.reshape(-1)[0])
             if k < 0 or k >= n:
@@ -1641,8 +1656,10 @@ def tree_too_deep(tree: ast.TranslationUnit) -> int | None:
 
 
 def check(tree: ast.TranslationUnit, stage: str, extensions: dict[str, str],
-          sink: Sink) -> tuple[Unit | None, Checker]:
-    c = Checker(stage, extensions, sink)
+          sink: Sink, enabled: frozenset[str] = frozenset()) -> tuple[Unit | None, Checker]:
+    """``extensions``: the shader's #extension behaviours (GLSL names); ``enabled``: the
+    WebGL extensions enabled on the context (some built-in constants follow them)."""
+    c = Checker(stage, extensions, sink, enabled)
     unit = c.run(tree)
     return unit, c
 

@@ -71,7 +71,7 @@ class DrawAPI:
         f = self._fixed
         cv = self._clear_values
         request = ClearRequest(
-            color=cv.color if m & E.COLOR_BUFFER_BIT and target.color is not None else None,
+            color=cv.color if m & E.COLOR_BUFFER_BIT and _has_draw_color(target) else None,
             depth=cv.depth if m & E.DEPTH_BUFFER_BIT and target.depth is not None else None,
             stencil=cv.stencil if m & E.STENCIL_BUFFER_BIT and target.stencil is not None
             else None,
@@ -80,6 +80,7 @@ class DrawAPI:
             depth_mask=f.depth_mask,
             stencil_write_mask=f.stencil_front.write_mask,
             dither=f.dither,
+            color_unclamped=cv.color_unclamped,
         )  # fmt: skip
         if request.color is None and request.depth is None and request.stencil is None:
             return
@@ -402,6 +403,14 @@ class DrawAPI:
             if flat is None:
                 pixels_arr[...] = work.reshape(pixels_arr.shape)
         return pixels
+
+
+def _has_draw_color(target: Any) -> bool:
+    """Whether a clear writes colour somewhere: the draw buffers' attachments when the
+    target lists them (WEBGL_draw_buffers), else COLOR_ATTACHMENT0."""
+    if target.draw_buffers:
+        return any(att is not None for att in target.draw_buffers)
+    return target.color is not None
 
 
 def _read_float_block(ctx: Any, target: Any, x: int, y: int, w: int, h: int) -> np.ndarray:

@@ -106,6 +106,9 @@ class StateAPI:
     # -- clear values ------------------------------------------------------------------------
     def clearColor(self: Any, red: float, green: float, blue: float, alpha: float) -> None:
         self._clear_values.color = tuple(V.clampf(c) for c in (red, green, blue, alpha))
+        self._clear_values.color_unclamped = tuple(
+            float(V.to_float(c)) for c in (red, green, blue, alpha)
+        )
 
     def clearDepth(self: Any, depth: float) -> None:
         self._clear_values.depth = V.clampf(depth)

@@ -110,8 +110,8 @@ def missing_outputs(ctx: Any, outputs: int) -> bool:
     if not enabled(ctx) or not any(ctx._fixed.color_mask):
         return False
     fb = ctx._framebuffers.framebuffer
-    if fb is None:
-        return False
+    if fb is None:  # the drawing buffer: BACK needs output 0
+        return outputs < 1 and ctx._framebuffers.default_draw_buffer != E.NONE
     for i, b in enumerate(fb._draw_buffers):
         if b != E.NONE and i >= outputs and b in fb._attachments:
             return True

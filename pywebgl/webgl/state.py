@@ -134,6 +134,8 @@ class FramebufferBindings:
 @dataclass
 class ClearValues:
     color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    # as given, for float colour attachments (their clear colour is not clamped)
+    color_unclamped: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
     depth: float = 1.0
     stencil: int = 0
 
