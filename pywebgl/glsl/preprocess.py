@@ -70,6 +70,7 @@ SUPPORTED_EXTENSIONS: dict[str, str] = {
     "OES_standard_derivatives": "GL_OES_standard_derivatives",
     "WEBGL_draw_buffers": "GL_EXT_draw_buffers",
     "EXT_frag_depth": "GL_EXT_frag_depth",
+    "EXT_shader_texture_lod": "GL_EXT_shader_texture_lod",
 }
 BEHAVIOURS = ("require", "enable", "warn", "disable")
 

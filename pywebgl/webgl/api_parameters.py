@@ -13,6 +13,7 @@ import numpy as np
 from pywebgl import limits
 from pywebgl.webgl import draw_buffers as DB
 from pywebgl.webgl import enums as E
+from pywebgl.webgl import texel_formats as TF
 from pywebgl.webgl import validate as V
 
 
@@ -148,6 +149,8 @@ class ParameterAPI:
             and self._extension_enabled("OES_standard_derivatives")
         ):
             return self._hints.fragment_shader_derivative
+        if p == TF.MAX_TEXTURE_MAX_ANISOTROPY_EXT and self._extension_enabled(TF.ANISOTROPIC):
+            return TF.MAX_ANISOTROPY
         found, value = DB.parameter(self, p)
         if found:
             return value
