@@ -35,6 +35,9 @@ _INDEX_TYPES = {E.UNSIGNED_BYTE: np.dtype("u1"), E.UNSIGNED_SHORT: np.dtype("<u2
 _READ_FORMATS = frozenset({E.ALPHA, E.RGB, E.RGBA})
 _READ_TYPES = frozenset({E.UNSIGNED_BYTE, *F.PACKED_TYPES})  # FLOAT needs an extension
 _MAX_READ_BYTES = 1 << 31
+# EXT_float_blend, and WEBGL_color_buffer_float, which Chromium enables float blending with
+# (conformance ext-float-blend and oes-texture-float expect blending allowed once it is on)
+_FLOAT_BLEND_EXTS = frozenset({"EXT_float_blend", "WEBGL_color_buffer_float"})
 _FLOAT_READ_EXTS = frozenset({"WEBGL_color_buffer_float", "EXT_color_buffer_half_float",
                               "OES_texture_float", "OES_texture_half_float"})
 
@@ -216,19 +219,19 @@ class DrawAPI:
                            pixels: Any) -> np.ndarray | None:
         """readPixels of a float colour attachment (WEBGL_color_buffer_float,
         EXT_color_buffer_half_float): RGBA/FLOAT into a Float32Array, values as stored."""
+        if w < 0 or h < 0:
+            self._error(E.INVALID_VALUE, "readPixels: negative size")
+            return None
+        target = self._framebuffer_target("readPixels")  # INVALID_FRAMEBUFFER_OPERATION first
+        if target is None:
+            return None
         if (fmt, ty) != (E.RGBA, E.FLOAT) or not self._reads_float():
             self._error(E.INVALID_OPERATION, "readPixels: RGBA/FLOAT reads float attachments "
                         "only, and they read only as RGBA/FLOAT")
             return None
-        if w < 0 or h < 0:
-            self._error(E.INVALID_VALUE, "readPixels: negative size")
-            return None
         if pixels is not None and (not isinstance(pixels, np.ndarray)
                                    or pixels.dtype != np.float32):
             self._error(E.INVALID_OPERATION, "readPixels: pixels must be a Float32Array")
-            return None
-        target = self._framebuffer_target("readPixels")
-        if target is None:
             return None
         if pixels is not None and pixels.size < w * h * 4:
             self._error(E.INVALID_OPERATION, "readPixels: pixels too small")
@@ -247,7 +250,7 @@ class DrawAPI:
             self._error(E.INVALID_OPERATION, f"{fn}: active draw buffers with missing "
                         "fragment shader outputs")
             return False
-        if self._fixed.blend and not self._extension_enabled("EXT_float_blend") and any(
+        if self._fixed.blend and not self._enabled_extensions & _FLOAT_BLEND_EXTS and any(
             att is not None and att.format == "RGBA32F" for att in target.outputs()
         ):
             self._error(E.INVALID_OPERATION, f"{fn}: blending a 32-bit float attachment "

@@ -249,8 +249,7 @@ class FramebufferAPI:
             fmt = V.color_format_of(att, exts) if DB.color_point_index(point) is not None else None
             return True, E.FLOAT if fmt in ("RGBA32F", "RGBA16F", "RGB16F") else UNSIGNED_NORMALIZED
         if p == COLOR_ENCODING and "EXT_sRGB" in exts:
-            srgb = V.color_format_of(att, exts) == "SRGB8_ALPHA8"
-            return True, SRGB_EXT if srgb else LINEAR
+            return True, SRGB_EXT if _is_srgb(att) else LINEAR
         return False, None
 
     # -- render targets -----------------------------------------------------------------------
@@ -272,6 +271,15 @@ UNSIGNED_NORMALIZED = 0x8C17  # UNSIGNED_NORMALIZED_EXT
 COLOR_ENCODING = 0x8210  # FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING_EXT
 SRGB_EXT = 0x8C40
 LINEAR = 0x2601
+
+
+def _is_srgb(att: Attachment) -> bool:
+    """Whether the attached image is sRGB-encoded (EXT_sRGB's COLOR_ENCODING)."""
+    obj = att.obj
+    if isinstance(obj, WebGLRenderbuffer):
+        return obj._internal_format == V.SRGB8_ALPHA8_EXT
+    lv = obj._level(att.tex_target, att.level)
+    return lv is not None and lv.internal_format in (SRGB_EXT, V.SRGB_ALPHA_EXT)
 
 
 def _max_level(tex_target: int) -> int:

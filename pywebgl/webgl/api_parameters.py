@@ -40,6 +40,22 @@ def _bits(ctx: Any, index: int) -> int:
     return target.depth_bits if index == 4 else target.stencil_bits
 
 
+def _color_read(ctx: Any, index: int) -> int | None:
+    """IMPLEMENTATION_COLOR_READ_FORMAT (0) / _TYPE (1): RGBA/FLOAT for a float colour
+    attachment (WEBGL_color_buffer_float, EXT_color_buffer_half_float), else
+    RGBA/UNSIGNED_BYTE; an incomplete framebuffer is INVALID_OPERATION (as Chromium,
+    conformance oes-texture-float)."""
+    fb = ctx._framebuffers.framebuffer
+    if fb is not None and V.framebuffer_status(fb, ctx._enabled_extensions) != (
+        E.FRAMEBUFFER_COMPLETE
+    ):
+        ctx._error(E.INVALID_OPERATION, "getParameter: the framebuffer is incomplete")
+        return None
+    if index == 0:
+        return E.RGBA
+    return E.FLOAT if ctx._reads_float() else E.UNSIGNED_BYTE
+
+
 def _table() -> dict[int, Callable[[Any], Any]]:
     def fx(c: Any) -> Any:
         return c._fixed
@@ -79,8 +95,8 @@ def _table() -> dict[int, Callable[[Any], Any]]:
         E.FRAMEBUFFER_BINDING: lambda c: c._framebuffers.framebuffer,
         E.FRONT_FACE: lambda c: fx(c).front_face,
         E.GENERATE_MIPMAP_HINT: lambda c: c._hints.generate_mipmap,
-        E.IMPLEMENTATION_COLOR_READ_FORMAT: lambda c: E.RGBA,
-        E.IMPLEMENTATION_COLOR_READ_TYPE: lambda c: E.UNSIGNED_BYTE,
+        E.IMPLEMENTATION_COLOR_READ_FORMAT: lambda c: _color_read(c, 0),
+        E.IMPLEMENTATION_COLOR_READ_TYPE: lambda c: _color_read(c, 1),
         E.LINE_WIDTH: lambda c: float(fx(c).line_width),
         E.MAX_COMBINED_TEXTURE_IMAGE_UNITS: lambda c: limits.MAX_COMBINED_TEXTURE_IMAGE_UNITS,
         E.MAX_CUBE_MAP_TEXTURE_SIZE: lambda c: limits.MAX_CUBE_MAP_TEXTURE_SIZE,
