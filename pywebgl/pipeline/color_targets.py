@@ -8,11 +8,12 @@ attachment's own conversion, blending and colour mask.  8-bit formats use the si
 code of ``fragment_ops.write_fragments`` unchanged (so the results are those of a
 one-attachment draw); the others are here:
 
-* ``RGBA32F`` (WEBGL_color_buffer_float), ``RGBA16F`` / ``RGB16F`` (EXT_color_buffer_half_float):
+* ``RGBA32F`` / ``RGB32F`` (WEBGL_color_buffer_float), ``RGBA16F`` / ``RGB16F``
+  (EXT_color_buffer_half_float):
   fragment colours are not clamped (the extensions remove the clamp of ES 2.0.25 section
   3.8.2 for float buffers) and blending works on the stored values unclamped, in float32;
   half-float attachments round the result to binary16 (IEEE round to nearest even) when
-  stored.  RGB16F has no alpha: it stores and reads 1.
+  stored.  The RGB formats have no alpha: they store and read 1.
 * ``SRGB8_ALPHA8`` (EXT_sRGB): colours are clamped, blending decodes the destination to linear,
   blends in linear space, and the result is encoded linear -> sRGB to 8 bits (EXT_sRGB,
   sections 4.1.8 and 4.2.3: the OpenGL sRGB transfer function, alpha stays linear).
@@ -30,7 +31,7 @@ from pywebgl.pipeline.framebuffer import clamp01, clear_color_value, clear_rect,
 from pywebgl.pipeline.framebuffer import clear as fb_clear
 from pywebgl.renderer import ClearRequest, FixedFunctionState, RenderTarget
 
-FLOAT_FORMATS = frozenset({"RGBA32F", "RGBA16F", "RGB16F"})
+FLOAT_FORMATS = frozenset({"RGBA32F", "RGB32F", "RGBA16F", "RGB16F"})
 SRGB = "SRGB8_ALPHA8"
 
 
@@ -57,10 +58,10 @@ _SRGB_DECODE = srgb_to_linear(np.arange(256, dtype=np.float32) / np.float32(255.
 def store_float(c: np.ndarray, fmt: str) -> np.ndarray:
     """Float colours (k, 4) as a float attachment of ``fmt`` holds them."""
     out = np.array(c, dtype=np.float32)
-    if fmt != "RGBA32F":
+    if fmt.endswith("16F"):
         out = out.astype(np.float16).astype(np.float32)  # binary16, round to nearest even
-    if fmt == "RGB16F":
-        out[:, 3] = 1.0
+    if fmt.startswith("RGB") and not fmt.startswith("RGBA"):
+        out[:, 3] = 1.0  # no alpha channel: reads 1
     return out
 
 

@@ -212,8 +212,9 @@ class DrawAPI:
         """Whether the bound framebuffer's COLOR_ATTACHMENT0 is a float attachment."""
         fb = self._framebuffers.framebuffer
         att = fb._attachments.get(E.COLOR_ATTACHMENT0) if fb is not None else None
-        return att is not None and V.color_format_of(att, self._enabled_extensions) in (
-            "RGBA32F", "RGBA16F", "RGB16F")
+        return att is not None and (
+            V.color_format_of(att, self._enabled_extensions) in V.FLOAT_COLOR_FORMATS
+        )
 
     def _read_pixels_float(self: Any, xi: int, yi: int, w: int, h: int, fmt: int, ty: int,
                            pixels: Any) -> np.ndarray | None:
@@ -251,7 +252,7 @@ class DrawAPI:
                         "fragment shader outputs")
             return False
         if self._fixed.blend and not self._enabled_extensions & _FLOAT_BLEND_EXTS and any(
-            att is not None and att.format == "RGBA32F" for att in target.outputs()
+            att is not None and att.format in ("RGBA32F", "RGB32F") for att in target.outputs()
         ):
             self._error(E.INVALID_OPERATION, f"{fn}: blending a 32-bit float attachment "
                         "needs EXT_float_blend")

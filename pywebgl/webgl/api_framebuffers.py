@@ -247,7 +247,7 @@ class FramebufferAPI:
                             "component type of a depth-stencil attachment")
                 return True, None
             fmt = V.color_format_of(att, exts) if DB.color_point_index(point) is not None else None
-            return True, E.FLOAT if fmt in ("RGBA32F", "RGBA16F", "RGB16F") else UNSIGNED_NORMALIZED
+            return True, E.FLOAT if fmt in V.FLOAT_COLOR_FORMATS else UNSIGNED_NORMALIZED
         if p == COLOR_ENCODING and "EXT_sRGB" in exts:
             return True, SRGB_EXT if _is_srgb(att) else LINEAR
         return False, None

@@ -197,6 +197,7 @@ COLOR_FORMAT_BITS = {
     "RGB5_A1": (5, 5, 5, 1),
     # extension attachments (pywebgl/pipeline/color_targets.py)
     "RGBA32F": (32, 32, 32, 32),
+    "RGB32F": (32, 32, 32, 0),
     "RGBA16F": (16, 16, 16, 16),
     "RGB16F": (16, 16, 16, 0),
     "SRGB8_ALPHA8": (8, 8, 8, 8),

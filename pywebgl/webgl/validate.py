@@ -301,8 +301,10 @@ SRGB8_ALPHA8_EXT = 0x8C43
 UNSIGNED_INT_24_8_WEBGL = 0x84FA
 _FLOAT_EXTS = ("WEBGL_color_buffer_float", "OES_texture_float")
 _HALF_EXTS = ("EXT_color_buffer_half_float", "OES_texture_half_float")
+FLOAT_COLOR_FORMATS = frozenset({"RGBA32F", "RGB32F", "RGBA16F", "RGB16F"})
 EXT_COLOR_TEXTURE = {
     (E.RGBA, E.FLOAT): ("RGBA32F", _FLOAT_EXTS),
+    (E.RGB, E.FLOAT): ("RGB32F", _FLOAT_EXTS),
     (E.RGBA, HALF_FLOAT_OES): ("RGBA16F", _HALF_EXTS),
     (E.RGB, HALF_FLOAT_OES): ("RGB16F", _HALF_EXTS),
     (SRGB_ALPHA_EXT, E.UNSIGNED_BYTE): ("SRGB8_ALPHA8", ("EXT_sRGB",)),
