@@ -210,34 +210,45 @@ class DrawAPI:
 
     def _reads_float(self: Any) -> bool:
         """Whether the bound framebuffer's COLOR_ATTACHMENT0 is a float attachment."""
+        return self._read_format() in V.FLOAT_COLOR_FORMATS
+
+    def _read_format(self: Any) -> str | None:
+        """The format string of the bound framebuffer object's COLOR_ATTACHMENT0."""
         fb = self._framebuffers.framebuffer
         att = fb._attachments.get(E.COLOR_ATTACHMENT0) if fb is not None else None
-        return att is not None and (
-            V.color_format_of(att, self._enabled_extensions) in V.FLOAT_COLOR_FORMATS
-        )
+        return None if att is None else V.color_format_of(att, self._enabled_extensions)
 
     def _read_pixels_float(self: Any, xi: int, yi: int, w: int, h: int, fmt: int, ty: int,
                            pixels: Any) -> np.ndarray | None:
         """readPixels of a float colour attachment (WEBGL_color_buffer_float,
-        EXT_color_buffer_half_float): RGBA/FLOAT into a Float32Array, values as stored."""
+        EXT_color_buffer_half_float): RGBA/FLOAT into a Float32Array, values as stored, and
+        for half-float attachments RGBA/HALF_FLOAT_OES (their IMPLEMENTATION_COLOR_READ_TYPE,
+        as Chromium) into a Uint16Array of binary16 values."""
         if w < 0 or h < 0:
             self._error(E.INVALID_VALUE, "readPixels: negative size")
             return None
         target = self._framebuffer_target("readPixels")  # INVALID_FRAMEBUFFER_OPERATION first
         if target is None:
             return None
-        if (fmt, ty) != (E.RGBA, E.FLOAT) or not self._reads_float():
-            self._error(E.INVALID_OPERATION, "readPixels: RGBA/FLOAT reads float attachments "
-                        "only, and they read only as RGBA/FLOAT")
+        half = ty == V.HALF_FLOAT_OES
+        read_format = self._read_format()
+        if fmt != E.RGBA or read_format not in V.FLOAT_COLOR_FORMATS or (
+            half and not read_format.endswith("16F")
+        ):
+            self._error(E.INVALID_OPERATION, "readPixels: float attachments read as RGBA/FLOAT "
+                        "(half-float ones also as RGBA/HALF_FLOAT_OES), and only they do")
             return None
-        if pixels is not None and (not isinstance(pixels, np.ndarray)
-                                   or pixels.dtype != np.float32):
-            self._error(E.INVALID_OPERATION, "readPixels: pixels must be a Float32Array")
+        want = np.uint16 if half else np.float32
+        if pixels is not None and (not isinstance(pixels, np.ndarray) or pixels.dtype != want):
+            self._error(E.INVALID_OPERATION, "readPixels: pixels must be a "
+                        + ("Uint16Array" if half else "Float32Array"))
             return None
         if pixels is not None and pixels.size < w * h * 4:
             self._error(E.INVALID_OPERATION, "readPixels: pixels too small")
             return None
         block = _read_float_block(self, target, xi, yi, w, h)
+        if half:  # the stored values are binary16 already: their bit patterns
+            block = block.astype(np.float16).view(np.uint16)
         if pixels is None:
             return block
         pixels.reshape(-1)[: w * h * 4] = block.reshape(-1)
@@ -355,7 +366,8 @@ class DrawAPI:
         fmt, ty = V.to_int(format), V.to_int(type)
         if pixels is not None and not isinstance(pixels, (np.ndarray, bytearray)):
             raise TypeError("readPixels: pixels must be an ArrayBufferView (NumPy array)")
-        float_ok = ty == E.FLOAT and bool(self._enabled_extensions & _FLOAT_READ_EXTS)
+        float_ok = ty in (E.FLOAT, V.HALF_FLOAT_OES) and bool(
+            self._enabled_extensions & _FLOAT_READ_EXTS)
         if fmt not in _READ_FORMATS or (ty not in _READ_TYPES and not float_ok):
             self._error(E.INVALID_ENUM, "readPixels: format/type")
             return None

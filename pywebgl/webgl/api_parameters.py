@@ -41,10 +41,10 @@ def _bits(ctx: Any, index: int) -> int:
 
 
 def _color_read(ctx: Any, index: int) -> int | None:
-    """IMPLEMENTATION_COLOR_READ_FORMAT (0) / _TYPE (1): RGBA/FLOAT for a float colour
-    attachment (WEBGL_color_buffer_float, EXT_color_buffer_half_float), else
-    RGBA/UNSIGNED_BYTE; an incomplete framebuffer is INVALID_OPERATION (as Chromium,
-    conformance oes-texture-float)."""
+    """IMPLEMENTATION_COLOR_READ_FORMAT (0) / _TYPE (1): RGBA/FLOAT for a 32-bit float
+    colour attachment (WEBGL_color_buffer_float), RGBA/HALF_FLOAT_OES for a half-float one
+    (EXT_color_buffer_half_float), else RGBA/UNSIGNED_BYTE; an incomplete framebuffer is
+    INVALID_OPERATION (as Chromium, conformance oes-texture-float)."""
     fb = ctx._framebuffers.framebuffer
     if fb is not None and V.framebuffer_status(fb, ctx._enabled_extensions) != (
         E.FRAMEBUFFER_COMPLETE
@@ -53,7 +53,10 @@ def _color_read(ctx: Any, index: int) -> int | None:
         return None
     if index == 0:
         return E.RGBA
-    return E.FLOAT if ctx._reads_float() else E.UNSIGNED_BYTE
+    fmt = ctx._read_format()
+    if fmt in ("RGBA16F", "RGB16F"):
+        return V.HALF_FLOAT_OES
+    return E.FLOAT if fmt in V.FLOAT_COLOR_FORMATS else E.UNSIGNED_BYTE
 
 
 def _table() -> dict[int, Callable[[Any], Any]]:
