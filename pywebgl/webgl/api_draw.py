@@ -232,9 +232,9 @@ class DrawAPI:
             return None
         half = ty == V.HALF_FLOAT_OES
         read_format = self._read_format()
-        if fmt != E.RGBA or read_format not in V.FLOAT_COLOR_FORMATS or (
-            half and not read_format.endswith("16F")
-        ):
+        if fmt != E.RGBA or ty not in (E.FLOAT, V.HALF_FLOAT_OES) or (
+            read_format not in V.FLOAT_COLOR_FORMATS
+        ) or (half and not read_format.endswith("16F")):
             self._error(E.INVALID_OPERATION, "readPixels: float attachments read as RGBA/FLOAT "
                         "(half-float ones also as RGBA/HALF_FLOAT_OES), and only they do")
             return None
@@ -358,7 +358,8 @@ class DrawAPI:
     ) -> np.ndarray | None:  # fmt: skip
         """Read a block of the current framebuffer, rows bottom-up (ES 2.0.25 4.3.1).
 
-        Only RGBA/UNSIGNED_BYTE is accepted (it is also IMPLEMENTATION_COLOR_READ_FORMAT/TYPE).
+        RGBA/UNSIGNED_BYTE is accepted (and IMPLEMENTATION_COLOR_READ_FORMAT/TYPE), float
+        colour attachments read as RGBA/FLOAT instead (``_read_pixels_float``).
         Returns a new uint8 (height, width, 4) array when ``pixels`` is None, else fills the
         caller's uint8 array (PACK_ALIGNMENT row padding) and returns it.  Pixels outside the
         framebuffer are left untouched (zero in a new array)."""
