@@ -51,7 +51,12 @@ __all__ = [
 
 
 def _color(v: Any) -> Color | None:
-    return None if v is None else tuple(int(c) for c in np.asarray(v).reshape(4))  # type: ignore[return-value]
+    """A stored colour as a tuple: ints for 8-bit storage, floats for float attachments."""
+    if v is None:
+        return None
+    a = np.asarray(v).reshape(4)
+    kind = float if a.dtype.kind == "f" else int
+    return tuple(kind(c) for c in a)  # type: ignore[return-value]
 
 
 def _f(v: Any) -> float | None:
@@ -59,6 +64,8 @@ def _f(v: Any) -> float | None:
 
 
 def _decode(c: Color, fmt: str) -> FColor:
+    if any(isinstance(ch, float) for ch in c):  # a float attachment holds the values
+        return tuple(float(ch) for ch in c)  # type: ignore[return-value]
     out = [ch / 255.0 for ch in c]
     if fmt in ("RGB8", "RGB565"):
         out[3] = 1.0

@@ -88,6 +88,12 @@ def restrict(scissor: ScissorState, box: tuple[int, int, int, int]) -> ScissorSt
     return ScissorState(True, (bx, by, bw, bh))
 
 
+def _color_dtype(like: RenderTarget, color_format: str | None) -> type:
+    if color_format is None and like.color is not None:
+        return like.color.dtype.type
+    return np.uint8
+
+
 def scratch_target(
     like: RenderTarget,
     width: int,
@@ -107,7 +113,8 @@ def scratch_target(
     return RenderTarget(
         width=width,
         height=height,
-        color=np.zeros((height, width, 4), np.uint8) if color else None,
+        # float attachments (WEBGL_color_buffer_float...) keep their float storage
+        color=np.zeros((height, width, 4), _color_dtype(like, color_format)) if color else None,
         depth=np.ones((height, width), np.float32) if has_depth else None,
         stencil=np.zeros((height, width), np.uint8) if has_stencil else None,
         depth_bits=bits if has_depth else 0,
