@@ -1354,8 +1354,8 @@ class Checker:
         frag_data = (isinstance(e.base, ast.Ident) and e.base.name == "gl_FragData"
                      and bt.is_array)
         if frag_data and not self.draw_buffers_on and (
-            e.index.const is None or int(e.index.const.reshape(-1)[0]) != 0
-        ):  # ANGLE: without GL_EXT_draw_buffers only gl_FragData[0]
+            e.index.const is not None and int(e.index.const.reshape(-1)[0]) != 0
+        ):  # ANGLE: without GL_EXT_draw_buffers only gl_FragData[0] (a loop index passes)
             self.err(e.line, "[", "array index for gl_FragData must be zero when "
                      "GL_EXT_draw_buffers is disabled")
             return None
