@@ -38,8 +38,9 @@ _MAX_READ_BYTES = 1 << 31
 # EXT_float_blend, and WEBGL_color_buffer_float, which Chromium enables float blending with
 # (conformance ext-float-blend and oes-texture-float expect blending allowed once it is on)
 _FLOAT_BLEND_EXTS = frozenset({"EXT_float_blend", "WEBGL_color_buffer_float"})
-_FLOAT_READ_EXTS = frozenset({"WEBGL_color_buffer_float", "EXT_color_buffer_half_float",
-                              "OES_texture_float", "OES_texture_half_float"})
+# readPixels type FLOAT is an enum once a float texture extension is enabled (Chromium:
+# WEBGL_color_buffer_float alone leaves it INVALID_ENUM; differential probe)
+_FLOAT_READ_EXTS = frozenset({"OES_texture_float", "OES_texture_half_float"})
 
 
 def texture_snapshot(
@@ -367,8 +368,8 @@ class DrawAPI:
         fmt, ty = V.to_int(format), V.to_int(type)
         if pixels is not None and not isinstance(pixels, (np.ndarray, bytearray)):
             raise TypeError("readPixels: pixels must be an ArrayBufferView (NumPy array)")
-        float_ok = ty in (E.FLOAT, V.HALF_FLOAT_OES) and bool(
-            self._enabled_extensions & _FLOAT_READ_EXTS)
+        float_ok = (ty == E.FLOAT and bool(self._enabled_extensions & _FLOAT_READ_EXTS)) or (
+            ty == V.HALF_FLOAT_OES and self._extension_enabled("OES_texture_half_float"))
         if fmt not in _READ_FORMATS or (ty not in _READ_TYPES and not float_ok):
             self._error(E.INVALID_ENUM, "readPixels: format/type")
             return None

@@ -32,7 +32,6 @@ _RB_BITS = {
     E.DEPTH_STENCIL: (0, 0, 0, 0, 24, 8),
     V.RGBA32F_EXT: (32, 32, 32, 32, 0, 0),  # WEBGL_color_buffer_float
     V.RGBA16F_EXT: (16, 16, 16, 16, 0, 0),  # EXT_color_buffer_half_float
-    V.RGB16F_EXT: (16, 16, 16, 0, 0, 0),
     V.SRGB8_ALPHA8_EXT: (8, 8, 8, 8, 0, 0),  # EXT_sRGB
 }
 

@@ -309,10 +309,12 @@ EXT_COLOR_TEXTURE = {
     (E.RGB, HALF_FLOAT_OES): ("RGB16F", _HALF_EXTS),
     (SRGB_ALPHA_EXT, E.UNSIGNED_BYTE): ("SRGB8_ALPHA8", ("EXT_sRGB",)),
 }
+# "A+B": both needed.  Chromium (differential probe): RGBA16F_EXT renderbuffers need
+# OES_texture_half_float besides EXT_color_buffer_half_float, RGB16F_EXT ones are
+# INVALID_ENUM in WebGL 1 (the extension's constant exists, the format does not).
 EXT_COLOR_RB = {
     RGBA32F_EXT: ("RGBA32F", ("WEBGL_color_buffer_float",)),
-    RGBA16F_EXT: ("RGBA16F", ("EXT_color_buffer_half_float",)),
-    RGB16F_EXT: ("RGB16F", ("EXT_color_buffer_half_float",)),
+    RGBA16F_EXT: ("RGBA16F", ("EXT_color_buffer_half_float+OES_texture_half_float",)),
     SRGB8_ALPHA8_EXT: ("SRGB8_ALPHA8", ("EXT_sRGB",)),
 }
 # WEBGL_depth_texture: (format, type) of a depth texture -> (attachment point, depth bits)
@@ -325,7 +327,7 @@ DEPTH_TEXTURES = {
 
 def ext_format(table: dict, key: Any, exts: Any) -> str | None:
     entry = table.get(key)
-    if entry is None or not any(e in exts for e in entry[1]):
+    if entry is None or not any(all(p in exts for p in e.split("+")) for e in entry[1]):
         return None
     return entry[0]
 

@@ -48,6 +48,9 @@ def compare(ours: list[np.ndarray], theirs: list[np.ndarray], tol: int, frac: fl
                 ok = False
                 notes.append(f"output {i}: query {a[0]:#x} vs browser {b[0]:#x}")
             continue
+        if a.dtype.kind == "f":  # float readbacks (float attachments): bit patterns, exact
+            a, b = a.view(np.int32), np.ascontiguousarray(b, a.dtype).view(np.int32)
+            a, b = (a != b).astype(np.int32), np.zeros_like(a)
         d = np.abs(a.astype(np.int32) - b.astype(np.int32))
         if d.ndim == 3:
             per_px = d.max(axis=2)

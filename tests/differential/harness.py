@@ -74,6 +74,31 @@ def premultiplied(rgba: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(out)
 
 
+class _ExtensionRecorder:
+    """An extension object of a recorded context: its method calls are recorded as
+    ``["ext:METHOD", [{"o": handle}, args...]]`` (constants read through as they are)."""
+
+    def __init__(self, recorder: Recorder, ext: Any, handle: int) -> None:
+        self._recorder, self._ext, self._handle = recorder, ext, handle
+
+    def __getattr__(self, name: str) -> Any:
+        attr = getattr(self._ext, name)
+        if not callable(attr):
+            return attr
+
+        def call(*args: Any) -> Any:
+            rec = self._recorder
+            encoded = [{"o": self._handle}] + [  # a sequence<GLenum> stays a JS array
+                [rec._encode(name, x) for x in a] if isinstance(a, list) else rec._encode(name, a)
+                for a in args
+            ]
+            result = attr(*args)
+            rec.commands.append([f"ext:{name}", encoded])
+            return result
+
+        return call
+
+
 class Recorder:
     """Forwards to a pywebgl context and records each call for the browser."""
 
@@ -96,6 +121,11 @@ class Recorder:
             # (pywebgl's pixels must not become part of the program and its digest)
             encoded = [self._encode(name, a) for a in args]
             result = attr(*args)
+            if name == "getExtension" and result is not None:
+                self._handles[id(result)] = handle = len(self._handles) + 1
+                self._keep.append(result)
+                self.commands.append([name, encoded, handle])
+                return _ExtensionRecorder(self, result, handle)
             if name == "linkProgram":
                 prefix = self._attribute_bindings(args[0])
             command: list[Any] = [name, encoded]
@@ -213,6 +243,7 @@ window.runScene = (spec) => {
   };
   const decode = (v) => {
     if (v === null || typeof v !== "object") return v;
+    if (Array.isArray(v)) return v.map(decode);
     if ("o" in v) return objects.get(v.o);
     if ("n" in v) return NONFINITE[v.n];
     if ("b" in v) {
@@ -225,7 +256,9 @@ window.runScene = (spec) => {
   for (const [name, raw, handle] of spec.cmds) {
     try {
       const args = raw.map(decode);
-      const result = gl[name].apply(gl, args);
+      const result = name.startsWith("ext:")  // a method of an extension object (args[0])
+        ? args[0][name.slice(4)].apply(args[0], args.slice(1))
+        : gl[name].apply(gl, args);
       if (handle !== undefined) objects.set(handle, result);
       if (name === "readPixels") outputs.push(toB64(args[6]));
       else if (name === "getError" || name === "checkFramebufferStatus")

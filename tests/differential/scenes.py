@@ -1895,3 +1895,7 @@ def depth16_offset_table(gl: Any) -> None:
 def depth_stencil_offset_table(gl: Any) -> None:
     _depth_fbo(gl, "DEPTH_STENCIL", "DEPTH_STENCIL_ATTACHMENT")
     _offset_table(gl, POLY_Z, (-0.25, -0.4, -0.5, -0.6, -0.75, -1.0, -1.5, -2.0))
+
+
+# the render-target extensions' scenes register themselves into SCENES
+from . import scenes_render_targets  # noqa: E402, F401

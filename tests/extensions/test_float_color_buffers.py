@@ -38,28 +38,32 @@ def draw_color(gl, c) -> None:
     quad(gl)
 
 
-@pytest.mark.parametrize(("fmt", "ext"), [(RGBA32F, "WEBGL_color_buffer_float"),
-                                          (RGBA16F, "EXT_color_buffer_half_float"),
-                                          (RGB16F, "EXT_color_buffer_half_float")])
-def test_float_renderbuffers_need_their_extension(fmt, ext):
+@pytest.mark.parametrize(("fmt", "exts"), [
+    (RGBA32F, ("WEBGL_color_buffer_float",)),
+    (RGBA16F, ("EXT_color_buffer_half_float", "OES_texture_half_float")),  # both (Chromium)
+])
+def test_float_renderbuffers_need_their_extensions(fmt, exts):
     gl = context()
     rb = gl.createRenderbuffer()
     gl.bindRenderbuffer(gl.RENDERBUFFER, rb)
-    gl.renderbufferStorage(gl.RENDERBUFFER, fmt, 4, 4)
-    assert gl.getError() == gl.INVALID_ENUM
-    gl.getExtension(ext)
+    for name in exts:
+        gl.renderbufferStorage(gl.RENDERBUFFER, fmt, 4, 4)
+        assert gl.getError() == gl.INVALID_ENUM
+        gl.getExtension(name)
     gl.renderbufferStorage(gl.RENDERBUFFER, fmt, 4, 4)
     assert gl.getError() == gl.NO_ERROR
     assert gl.getRenderbufferParameter(gl.RENDERBUFFER, gl.RENDERBUFFER_INTERNAL_FORMAT) == fmt
     bits = 32 if fmt == RGBA32F else 16
     assert gl.getRenderbufferParameter(gl.RENDERBUFFER, gl.RENDERBUFFER_RED_SIZE) == bits
-    assert gl.getRenderbufferParameter(gl.RENDERBUFFER, gl.RENDERBUFFER_ALPHA_SIZE) == (
-        0 if fmt == RGB16F else bits)
+    assert gl.getRenderbufferParameter(gl.RENDERBUFFER, gl.RENDERBUFFER_ALPHA_SIZE) == bits
+    gl.renderbufferStorage(gl.RENDERBUFFER, RGB16F, 4, 4)  # not a WebGL 1 format in Chromium
+    assert gl.getError() == gl.INVALID_ENUM
 
 
 def test_float32_colours_are_stored_unclamped():
     gl = context()
     gl.getExtension("WEBGL_color_buffer_float")
+    gl.getExtension("OES_texture_float")  # readPixels' FLOAT type (as Chromium)
     float_renderbuffer_fb(gl, RGBA32F)
     assert gl.checkFramebufferStatus(gl.FRAMEBUFFER) == gl.FRAMEBUFFER_COMPLETE
     draw_color(gl, (1000.0, -2.5, 0.1, 3.0))
@@ -74,16 +78,28 @@ def test_float32_colours_are_stored_unclamped():
 
 def test_half_float_values_are_rounded_to_binary16():
     gl = context()
+    gl.getExtension("OES_texture_half_float")
     gl.getExtension("EXT_color_buffer_half_float")
-    float_renderbuffer_fb(gl, RGB16F)
+    float_renderbuffer_fb(gl, RGBA16F)
     draw_color(gl, (0.1, 1000.2, 70000.0, 0.25))
     got = read_float(gl)[0, 0]
-    # binary16: 0.1 -> 0.0999755859375, 1000.2 -> 1000.0, 70000 -> inf, no alpha: 1
-    assert got.tolist() == [0.0999755859375, 1000.0, float("inf"), 1.0]
+    # binary16: 0.1 -> 0.0999755859375, 1000.2 -> 1000.0, 70000 -> inf
+    assert got.tolist() == [0.0999755859375, 1000.0, float("inf"), 0.25]
     bits = np.zeros((8, 8, 4), np.uint16)
     gl.readPixels(0, 0, 8, 8, gl.RGBA, HALF_FLOAT_OES, bits)
     assert gl.getError() == gl.NO_ERROR
-    assert bits[0, 0].tolist() == [0x2E66, 0x63D0, 0x7C00, 0x3C00]
+    assert bits[0, 0].tolist() == [0x2E66, 0x63D0, 0x7C00, 0x3400]
+
+
+def test_rgb_half_float_texture_reads_alpha_one():
+    gl = context()
+    gl.getExtension("OES_texture_half_float")
+    tex = color_texture(gl, 8, gl.RGB, HALF_FLOAT_OES)
+    gl.bindFramebuffer(gl.FRAMEBUFFER, gl.createFramebuffer())
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0)
+    assert gl.checkFramebufferStatus(gl.FRAMEBUFFER) == gl.FRAMEBUFFER_COMPLETE
+    draw_color(gl, (0.5, -8.0, 3.0, 0.25))
+    assert (read_float(gl) == np.float32([0.5, -8.0, 3.0, 1.0])).all()
     assert gl.getParameter(gl.IMPLEMENTATION_COLOR_READ_TYPE) == HALF_FLOAT_OES
 
 
@@ -107,6 +123,9 @@ def test_read_pixels_formats_per_attachment():
     gl = context()
     gl.getExtension("WEBGL_color_buffer_float")
     out = np.zeros(4, np.float32)
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, out)
+    assert gl.getError() == gl.INVALID_ENUM  # FLOAT is a type once OES_texture_float is on
+    gl.getExtension("OES_texture_float")
     gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, out)  # the drawing buffer is RGBA8
     assert gl.getError() == gl.INVALID_OPERATION
     float_renderbuffer_fb(gl, RGBA32F)
@@ -115,7 +134,10 @@ def test_read_pixels_formats_per_attachment():
     gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, np.zeros(4, np.uint8))  # wrong array type
     assert gl.getError() == gl.INVALID_OPERATION
     gl.readPixels(0, 0, 1, 1, gl.RGBA, HALF_FLOAT_OES, np.zeros(4, np.uint16))
-    assert gl.getError() == gl.INVALID_OPERATION  # HALF_FLOAT_OES reads half-float only
+    assert gl.getError() == gl.INVALID_ENUM  # a type only with OES_texture_half_float
+    gl.getExtension("OES_texture_half_float")
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, HALF_FLOAT_OES, np.zeros(4, np.uint16))
+    assert gl.getError() == gl.INVALID_OPERATION  # and it reads half-float attachments only
     gl.readPixels(0, 0, 1, 1, gl.RGB, gl.FLOAT, out)
     assert gl.getError() == gl.INVALID_OPERATION
     gl.readPixels(-1, 0, 2, 1, gl.RGBA, gl.FLOAT, np.full(8, 9.0, np.float32))
@@ -136,6 +158,7 @@ def test_component_type_query():
     _, rb = float_renderbuffer_fb(gl, gl.RGBA4)
     gl.getFramebufferAttachmentParameter(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, COMPONENT_TYPE)
     assert gl.getError() == gl.INVALID_ENUM  # not before the extension
+    gl.getExtension("OES_texture_half_float")
     gl.getExtension("EXT_color_buffer_half_float")
     assert gl.getFramebufferAttachmentParameter(
         gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, COMPONENT_TYPE) == UNSIGNED_NORMALIZED
@@ -171,6 +194,7 @@ def test_float32_blending_rule_and_unclamped_blending():
 
 def test_half_float_blending_needs_no_float_blend():
     gl = context()
+    gl.getExtension("OES_texture_half_float")
     gl.getExtension("EXT_color_buffer_half_float")
     float_renderbuffer_fb(gl, RGBA16F)
     gl.clearColor(0.1, 0.2, 0.3, 0.4)

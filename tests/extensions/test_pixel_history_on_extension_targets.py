@@ -31,6 +31,7 @@ def test_history_of_the_first_of_several_draw_buffers():
 
 def test_history_of_a_float_attachment_reports_float_values():
     gl = context()
+    gl.getExtension("OES_texture_float")
     gl.getExtension("WEBGL_color_buffer_float")
     rec = install(gl)
     gl.bindFramebuffer(gl.FRAMEBUFFER, gl.createFramebuffer())

@@ -1,6 +1,7 @@
-"""EXT_color_buffer_half_float: RGBA16F_EXT / RGB16F_EXT renderbuffers and RGBA or RGB
-HALF_FLOAT_OES textures as colour attachments; stored values are rounded to binary16,
-fragment colours are not clamped, readPixels reads RGBA/FLOAT, and
+"""EXT_color_buffer_half_float: RGBA16F_EXT renderbuffers (with OES_texture_half_float, as
+Chromium; RGB16F_EXT is only a constant there) and RGBA or RGB HALF_FLOAT_OES textures as
+colour attachments; stored values are rounded to binary16, fragment colours are not clamped,
+readPixels reads RGBA/FLOAT and RGBA/HALF_FLOAT_OES, and
 FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE_EXT answers FLOAT for them."""
 
 from __future__ import annotations
