@@ -58,8 +58,9 @@ _SRGB_DECODE = srgb_to_linear(np.arange(256, dtype=np.float32) / np.float32(255.
 def store_float(c: np.ndarray, fmt: str) -> np.ndarray:
     """Float colours (k, 4) as a float attachment of ``fmt`` holds them."""
     out = np.array(c, dtype=np.float32)
-    if fmt.endswith("16F"):
-        out = out.astype(np.float16).astype(np.float32)  # binary16, round to nearest even
+    if fmt.endswith("16F"):  # binary16, round to nearest even (past 65504: inf, no warning)
+        with np.errstate(over="ignore"):
+            out = out.astype(np.float16).astype(np.float32)
     if fmt.startswith("RGB") and not fmt.startswith("RGBA"):
         out[:, 3] = 1.0  # no alpha channel: reads 1
     return out
