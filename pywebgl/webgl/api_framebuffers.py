@@ -318,9 +318,8 @@ def _fbo_target(fb: WebGLFramebuffer, exts: Any = frozenset()) -> RenderTarget:
             assert lv is not None
             depth = lv.data
             depth_bits = V.DEPTH_TEXTURES[(lv.internal_format, lv.type)][1]
-            level_stencil = getattr(lv, "stencil", None)
-            if level_stencil is not None:
-                stencil, stencil_bits = level_stencil, 8
+            if lv.stencil is not None:  # DEPTH_STENCIL: the level's stencil array
+                stencil, stencil_bits = lv.stencil, 8
         else:
             if obj._depth is not None:
                 depth = obj._depth
