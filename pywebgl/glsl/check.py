@@ -126,6 +126,11 @@ class Unit:
     may_discard: bool = False
     writes_point_size: bool = False
     writes_frag_data: bool = False
+    # WEBGL_draw_buffers: fragment outputs the shader defines (0 writes no colour; gl_FragData
+    # with GL_EXT_draw_buffers, or gl_FragColor broadcast with it, define all of them)
+    frag_outputs: int = 1
+    frag_data_size: int = 1  # gl_FragData's array size (gl_MaxDrawBuffers)
+    writes_frag_depth: bool = False  # EXT_frag_depth's gl_FragDepthEXT is written
     source_key: tuple = ()
     code: Any = None  # codegen product (set lazily)
     invariant_builtins: frozenset = frozenset()  # e.g. {"gl_Position"} (section 4.6.1)
@@ -172,7 +177,9 @@ class _Abort(Exception):
 
 
 class Checker:
-    def __init__(self, stage: str, extensions: dict[str, str], sink: Sink) -> None:
+    def __init__(self, stage: str, extensions: dict[str, str], sink: Sink,
+                 enabled: frozenset[str] = frozenset()) -> None:
+        self.context_extensions = enabled
         self.stage = stage
         self.ext = extensions
         self.sink = sink
@@ -209,8 +216,21 @@ class Checker:
         assert self.scope.parent is not None
         self.scope = self.scope.parent
 
+    def ext_on(self, glsl_name: str) -> bool:
+        """Whether ``#extension glsl_name`` enabled it (enable, require or warn)."""
+        beh = self.ext.get(glsl_name) or self.ext.get("all")
+        return beh in ("enable", "require", "warn")
+
     def _install_builtins(self) -> None:
         g = self.globals_scope
+        # WEBGL_draw_buffers: gl_MaxDrawBuffers (and gl_FragData's size) is MAX_DRAW_BUFFERS
+        # once the context enabled the extension, fixed at compile time (conformance
+        # webgl-draw-buffers: no directive needed); gl_FragData[i > 0] and the broadcast of
+        # gl_FragColor need the shader's #extension GL_EXT_draw_buffers
+        self.draw_buffers_on = self.stage == "fragment" and self.ext_on("GL_EXT_draw_buffers")
+        self.frag_data_size = 1
+        if self.draw_buffers_on or "WEBGL_draw_buffers" in self.context_extensions:
+            self.frag_data_size = limits.MAX_DRAW_BUFFERS
         g.precision = {"int": "highp" if self.stage == "vertex" else "mediump",
                        "sampler2D": "lowp", "samplerCube": "lowp"}
         if self.stage == "vertex":
@@ -232,7 +252,7 @@ class Checker:
             "gl_MaxCombinedTextureImageUnits": limits.MAX_COMBINED_TEXTURE_IMAGE_UNITS,
             "gl_MaxTextureImageUnits": limits.MAX_TEXTURE_IMAGE_UNITS,
             "gl_MaxFragmentUniformVectors": limits.MAX_FRAGMENT_UNIFORM_VECTORS,
-            "gl_MaxDrawBuffers": 1,
+            "gl_MaxDrawBuffers": self.frag_data_size,
         }
         import numpy as np
 
@@ -252,7 +272,21 @@ class Checker:
             var("gl_FrontFacing", "bool", "in", None)
             var("gl_PointCoord", "vec2", "in", "mediump")
             var("gl_FragColor", "vec4", "out", "mediump")
-            var("gl_FragData", "vec4", "out", "mediump", array=1)
+            var("gl_FragData", "vec4", "out", "mediump", array=self.frag_data_size)
+            if self.ext_on("GL_EXT_frag_depth"):  # EXT_frag_depth: highp where available
+                var("gl_FragDepthEXT", "float", "out", "highp")
+
+    def frag_output_count(self) -> int:
+        """How many draw buffers the shader writes: gl_FragData[0..size-1] when it uses
+        gl_FragData, all of them when gl_FragColor broadcasts (GL_EXT_draw_buffers enabled:
+        webgl-draw-buffers-broadcast-return), else 1 for gl_FragColor and 0 for neither."""
+        if self.stage != "fragment":
+            return 0
+        if "gl_FragData" in self.uses_frag_output:
+            return self.frag_data_size if self.draw_buffers_on else 1
+        if "gl_FragColor" in self.uses_frag_output:
+            return limits.MAX_DRAW_BUFFERS if self.draw_buffers_on else 1
+        return 0
 
     # -- names --------------------------------------------------------------------------
     def check_name(self, name: str, line: int) -> None:
@@ -454,6 +488,9 @@ class Checker:
                     may_discard=main.discards,
                     writes_point_size="gl_PointSize" in self.builtins_written(order),
                     writes_frag_data=bool(self.writes_frag_data_line),
+                    frag_outputs=self.frag_output_count(),
+                    frag_data_size=self.frag_data_size,
+                    writes_frag_depth="gl_FragDepthEXT" in self.builtins_written(order),
                     invariant_builtins=frozenset(
                         n for n, x in self.globals_scope.names.items()
                         if isinstance(x, Symbol) and x.builtin and x.invariant))
@@ -1314,6 +1351,14 @@ class Checker:
             self.err(e.line, "[", f"'{bt}' cannot be indexed (only arrays, vectors and "
                      "matrices can)")
             return None
+        frag_data = (isinstance(e.base, ast.Ident) and e.base.name == "gl_FragData"
+                     and bt.is_array)
+        if frag_data and not self.draw_buffers_on and (
+            e.index.const is not None and int(e.index.const.reshape(-1)[0]) != 0
+        ):  # ANGLE: without GL_EXT_draw_buffers only gl_FragData[0] (a loop index passes)
+            self.err(e.line, "[", "array index for gl_FragData must be zero when "
+                     "GL_EXT_draw_buffers is disabled")
+            return None
         if e.index.const is not None:
             k = int(e.index.const.reshape(-1)[0])
             if k < 0 or k >= n:
@@ -1611,8 +1656,10 @@ def tree_too_deep(tree: ast.TranslationUnit) -> int | None:
 
 
 def check(tree: ast.TranslationUnit, stage: str, extensions: dict[str, str],
-          sink: Sink) -> tuple[Unit | None, Checker]:
-    c = Checker(stage, extensions, sink)
+          sink: Sink, enabled: frozenset[str] = frozenset()) -> tuple[Unit | None, Checker]:
+    """``extensions``: the shader's #extension behaviours (GLSL names); ``enabled``: the
+    WebGL extensions enabled on the context (some built-in constants follow them)."""
+    c = Checker(stage, extensions, sink, enabled)
     unit = c.run(tree)
     return unit, c
 

@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from pywebgl import limits
+from pywebgl.webgl import draw_buffers as DB
 from pywebgl.webgl import enums as E
 from pywebgl.webgl import fixed_function_extensions as X
 from pywebgl.webgl import texel_formats as TF
@@ -28,7 +29,9 @@ def _i32(*values: int) -> np.ndarray:
 def _bits(ctx: Any, index: int) -> int:
     """RED/GREEN/BLUE/ALPHA/DEPTH/STENCIL_BITS of the current framebuffer."""
     fb = ctx._framebuffers.framebuffer
-    if fb is not None and V.framebuffer_status(fb) != E.FRAMEBUFFER_COMPLETE:
+    if fb is not None and V.framebuffer_status(fb, ctx._enabled_extensions) != (
+        E.FRAMEBUFFER_COMPLETE
+    ):
         return 0
     target = ctx._framebuffer_target("getParameter") if fb is not None else ctx._default_target()
     from pywebgl.webgl.formats import COLOR_FORMAT_BITS
@@ -36,6 +39,25 @@ def _bits(ctx: Any, index: int) -> int:
     if index < 4:
         return COLOR_FORMAT_BITS[target.color_format][index] if target.color is not None else 0
     return target.depth_bits if index == 4 else target.stencil_bits
+
+
+def _color_read(ctx: Any, index: int) -> int | None:
+    """IMPLEMENTATION_COLOR_READ_FORMAT (0) / _TYPE (1): RGBA/FLOAT for a 32-bit float
+    colour attachment (WEBGL_color_buffer_float), RGBA/HALF_FLOAT_OES for a half-float one
+    (EXT_color_buffer_half_float), else RGBA/UNSIGNED_BYTE; an incomplete framebuffer is
+    INVALID_OPERATION (as Chromium, conformance oes-texture-float)."""
+    fb = ctx._framebuffers.framebuffer
+    if fb is not None and V.framebuffer_status(fb, ctx._enabled_extensions) != (
+        E.FRAMEBUFFER_COMPLETE
+    ):
+        ctx._error(E.INVALID_OPERATION, "getParameter: the framebuffer is incomplete")
+        return None
+    if index == 0:
+        return E.RGBA
+    fmt = ctx._read_format()
+    if fmt in ("RGBA16F", "RGB16F"):
+        return V.HALF_FLOAT_OES
+    return E.FLOAT if fmt in V.FLOAT_COLOR_FORMATS else E.UNSIGNED_BYTE
 
 
 def _table() -> dict[int, Callable[[Any], Any]]:
@@ -77,8 +99,8 @@ def _table() -> dict[int, Callable[[Any], Any]]:
         E.FRAMEBUFFER_BINDING: lambda c: c._framebuffers.framebuffer,
         E.FRONT_FACE: lambda c: fx(c).front_face,
         E.GENERATE_MIPMAP_HINT: lambda c: c._hints.generate_mipmap,
-        E.IMPLEMENTATION_COLOR_READ_FORMAT: lambda c: E.RGBA,
-        E.IMPLEMENTATION_COLOR_READ_TYPE: lambda c: E.UNSIGNED_BYTE,
+        E.IMPLEMENTATION_COLOR_READ_FORMAT: lambda c: _color_read(c, 0),
+        E.IMPLEMENTATION_COLOR_READ_TYPE: lambda c: _color_read(c, 1),
         E.LINE_WIDTH: lambda c: float(fx(c).line_width),
         E.MAX_COMBINED_TEXTURE_IMAGE_UNITS: lambda c: limits.MAX_COMBINED_TEXTURE_IMAGE_UNITS,
         E.MAX_CUBE_MAP_TEXTURE_SIZE: lambda c: limits.MAX_CUBE_MAP_TEXTURE_SIZE,
@@ -153,6 +175,9 @@ class ParameterAPI:
             added = getattr(ext, "_parameters", None)
             if added and p in added:
                 return added[p](self)
+        found, value = DB.parameter(self, p)
+        if found:
+            return value
         getter = PARAMETERS.get(p)
         if getter is None:
             found, value = X.parameter(self, p)  # fixed-function extension state

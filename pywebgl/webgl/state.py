@@ -128,11 +128,14 @@ class PixelStore:
 class FramebufferBindings:
     framebuffer: WebGLFramebuffer | None = None  # None = the default (drawing buffer)
     renderbuffer: WebGLRenderbuffer | None = None
+    default_draw_buffer: int = 0x0405  # BACK or NONE (WEBGL_draw_buffers, drawing buffer)
 
 
 @dataclass
 class ClearValues:
     color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    # as given, for float colour attachments (their clear colour is not clamped)
+    color_unclamped: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
     depth: float = 1.0
     stencil: int = 0
 

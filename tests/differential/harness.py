@@ -74,6 +74,31 @@ def premultiplied(rgba: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(out)
 
 
+class _ExtensionRecorder:
+    """An extension object of a recorded context: its method calls are recorded as
+    ``["ext:METHOD", [{"o": handle}, args...]]`` (constants read through as they are)."""
+
+    def __init__(self, recorder: Recorder, ext: Any, handle: int) -> None:
+        self._recorder, self._ext, self._handle = recorder, ext, handle
+
+    def __getattr__(self, name: str) -> Any:
+        attr = getattr(self._ext, name)
+        if not callable(attr):
+            return attr
+
+        def call(*args: Any) -> Any:
+            rec = self._recorder
+            encoded = [{"o": self._handle}] + [  # a sequence<GLenum> stays a JS array
+                [rec._encode(name, x) for x in a] if isinstance(a, list) else rec._encode(name, a)
+                for a in args
+            ]
+            result = attr(*args)
+            rec.commands.append([f"ext:{name}", encoded])
+            return result
+
+        return call
+
+
 class Recorder:
     """Forwards to a pywebgl context and records each call for the browser."""
 
@@ -96,6 +121,11 @@ class Recorder:
             # (pywebgl's pixels must not become part of the program and its digest)
             encoded = [self._encode(name, a) for a in args]
             result = attr(*args)
+            if name == "getExtension" and result is not None:
+                self._handles[id(result)] = handle = len(self._handles) + 1
+                self._keep.append(result)
+                self.commands.append([name, encoded, handle])
+                return _ExtensionRecorder(self, result, handle)
             if name == "linkProgram":
                 prefix = self._attribute_bindings(args[0])
             command: list[Any] = [name, encoded]
@@ -110,18 +140,9 @@ class Recorder:
                 self.outputs.append(np.array(args[6], copy=True))
             elif name in OUTPUT_QUERIES:
                 self.outputs.append(np.array([int(result)], dtype=np.int64))
-            if name == "getExtension" and result is not None:
-                return ExtensionRecorder(self, result)
             return result
 
         return call
-
-    def record_extension_call(self, ext: Any, method: str, args: tuple) -> Any:
-        """``ext.method(*args)`` on pywebgl, recorded as ["ext", [ext, method, *args]]."""
-        encoded = [self._encode(method, a) for a in args]
-        result = getattr(ext, method)(*args)
-        self.commands.append(["ext", [{"o": self._handles[id(ext)]}, method, *encoded]])
-        return result
 
     def _attribute_bindings(self, program: Any) -> list[list[Any]]:
         gl = self._gl
@@ -167,21 +188,6 @@ class Recorder:
                 raise TypeError(f"{name}: no typed array for {value.dtype}")
             return {"b": self._blob(np.ascontiguousarray(value).tobytes()), "k": kind}
         raise TypeError(f"{name}: cannot record a {type(value).__name__}")
-
-
-class ExtensionRecorder:
-    """An extension object of a recorded context: constants read through, method calls
-    forwarded and recorded (replayed on the browser's object of the same extension)."""
-
-    def __init__(self, recorder: Recorder, ext: Any) -> None:
-        self._recorder = recorder
-        self._ext = ext
-
-    def __getattr__(self, name: str) -> Any:
-        attr = getattr(self._ext, name)
-        if not callable(attr) or name.startswith("_"):
-            return attr
-        return lambda *args: self._recorder.record_extension_call(self._ext, name, args)
 
 
 def run_pywebgl(
@@ -237,6 +243,7 @@ window.runScene = (spec) => {
   };
   const decode = (v) => {
     if (v === null || typeof v !== "object") return v;
+    if (Array.isArray(v)) return v.map(decode);
     if ("o" in v) return objects.get(v.o);
     if ("n" in v) return NONFINITE[v.n];
     if ("b" in v) {
@@ -249,8 +256,9 @@ window.runScene = (spec) => {
   for (const [name, raw, handle] of spec.cmds) {
     try {
       const args = raw.map(decode);
-      const result = name === "ext"  // [extension object, method, ...arguments]
-        ? args[0][args[1]].apply(args[0], args.slice(2)) : gl[name].apply(gl, args);
+      const result = name.startsWith("ext:")  // a method of an extension object (args[0])
+        ? args[0][name.slice(4)].apply(args[0], args.slice(1))
+        : gl[name].apply(gl, args);
       if (handle !== undefined) objects.set(handle, result);
       if (name === "readPixels") outputs.push(toB64(args[6]));
       else if (name === "getError" || name === "checkFramebufferStatus")
