@@ -565,9 +565,7 @@ class TextureAPI:
             self._error(E.INVALID_OPERATION, "generateMipmap: NPOT level 0")  # WebGL 5.14.8
             return
         kind = TF.storage_kind(base.internal_format, base.type)
-        if kind in ("depth", "srgb8") or (
-            kind == "float" and not self._extension_enabled(TF.LINEAR_EXTENSIONS[base.type])
-        ):  # WEBGL_depth_texture, EXT_sRGB (WebGL 1); float: only when filterable
+        if not TF.can_generate_mipmap(self, base.internal_format, base.type):
             self._error(E.INVALID_OPERATION, "generateMipmap: format cannot be mipmapped")
             return
         if tex._target == E.TEXTURE_CUBE_MAP:

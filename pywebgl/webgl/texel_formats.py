@@ -265,3 +265,16 @@ def tex_parameter_extension(ctx: Any, target: Any, pname: int, param: Any, fn: s
         return True
     tex._max_anisotropy = value
     return True
+
+
+def can_generate_mipmap(ctx: Any, internal_format: int, gl_type: int) -> bool:
+    """generateMipmap's format rule: never for depth (WEBGL_depth_texture) or sRGB (EXT_sRGB
+    in WebGL 1) textures; FLOAT only once OES_texture_float_linear makes it filterable;
+    HALF_FLOAT_OES always (Chromium: half float is colour-renderable with
+    OES_texture_half_float, conformance oes-texture-half-float-linear)."""
+    kind = storage_kind(internal_format, gl_type)
+    if kind in ("depth", "srgb8"):
+        return False
+    if gl_type == E.FLOAT:
+        return ctx._extension_enabled(LINEAR_EXTENSIONS[E.FLOAT])
+    return True

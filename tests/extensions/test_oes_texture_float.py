@@ -210,3 +210,17 @@ def test_storage_budget_counts_float_texels_at_16_bytes(gl):
     assert gl.getError() == gl.OUT_OF_MEMORY
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, 7, 7, 0, gl.RGBA, gl.FLOAT, None)
     assert gl.getError() == gl.NO_ERROR
+
+
+def test_generate_mipmap_of_half_float_rounds_to_binary16(gl):
+    gl.getExtension("OES_texture_half_float")  # no _linear needed (as Chromium)
+    tex = texture(gl)
+    values = np.array([[0.1, 0.2], [0.3, 0.7]], np.float32)
+    bits = np.repeat(values.reshape(-1), 4).astype(np.float16).view(np.uint16)
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, 2, 2, 0, gl.RGBA, HALF, bits)
+    gl.generateMipmap(gl.TEXTURE_2D)
+    assert gl.getError() == gl.NO_ERROR
+    stored = values.astype(np.float16).astype(np.float32)
+    mean = ((stored[0, 0] + stored[1, 0]) * 0.5 + (stored[0, 1] + stored[1, 1]) * 0.5) * 0.5
+    got = level(gl, tex, 1).data[0, 0, 0]
+    assert got == np.float32(mean).astype(np.float16).astype(np.float32)
