@@ -1,16 +1,23 @@
-"""Anisotropic texture filtering (EXT_texture_filter_anisotropic, section 3.8.x of its spec),
-vectorised over lanes: the footprint's extent along screen x and y,
+"""Anisotropic texture filtering (EXT_texture_filter_anisotropic), vectorised over lanes.
 
-    Px = sqrt(dudx^2 + dvdx^2),  Py = sqrt(dudy^2 + dvdy^2)   (u, v in level-0 texels)
-    N = min(ceil(Pmax / Pmin), TEXTURE_MAX_ANISOTROPY_EXT),  lambda' = log2(Pmax / N)
+The extension leaves the method to the implementation ("the formula is just an example");
+browsers are our oracle, so this follows Chromium's (ANGLE on SwiftShader, SamplerCore's
+``computeLod`` and ``sampleAniso``), with the footprint in level-0 texels
+(u = s * width, v = t * height) from the lookup's derivatives:
 
-and the result is the mean of N ordinary (isotropic) lookups at level of detail lambda'
-(plus the shader's bias), spaced along the major axis at ``coord + d * (i / (N + 1) - 1/2)``
-for i = 1..N, with d the coordinate derivative along the axis of Pmax.  The extension lets
-implementations choose N and the taps freely ("the formula is just an example"); this is the
-example it gives.  Cube maps take the same taps in direction space (d the direction's
-derivative), the extents from the face coordinates.  The compiled sampler never serves a
-texture with TEXTURE_MAX_ANISOTROPY_EXT > 1 (``TextureSampler.compiled``).
+    Px^2 = dudx^2 + dvdx^2,  Py^2 = dudy^2 + dvdy^2,  Pmax^2 = max(Px^2, Py^2)
+    det = |dudx * dvdy - dudy * dvdx|            (the footprint's area)
+    A = min(Pmax^2 / det, TEXTURE_MAX_ANISOTROPY_EXT)   (= Pmax / Pmin for orthogonal axes)
+    lambda = log2(sqrt(Pmax^2 / A^2)) + bias     (SwiftShader's float-bits log2, sampler.py)
+    N = round(A) taps at coord + d * ((i + 1/2) / N - 1/2), i = 0 .. N - 1, averaged,
+
+d the coordinate derivative along the major axis (screen x when Px^2 >= Py^2).  Each tap is
+bilinear at level of detail lambda with the texture's mipmap mode (SwiftShader filters every
+tap linearly once anisotropy is on, whatever TEXTURE_MIN/MAG_FILTER say), so a footprint
+that is not anisotropic (N = 1) is one bilinear lookup.  As in SwiftShader, only 2D textures
+filter anisotropically (cube maps and explicit-LOD lookups filter as usual).  The compiled
+sampler never serves a texture with TEXTURE_MAX_ANISOTROPY_EXT > 1
+(``TextureSampler.compiled``).
 """
 
 from __future__ import annotations
@@ -28,23 +35,29 @@ F32 = np.float32
 def anisotropy_taps(
     sampler: TextureSampler, derivs: tuple[np.ndarray, ...], bias: np.ndarray | None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Per lane: N (int32, 1..max), lambda' (float32, bias included) and whether the major
+    """Per lane: N (int32, 1..max), lambda (float32, bias included) and whether the major
     axis is screen x (bool)."""
+    from pywebgl.pipeline.sampler import log2_sqrt_swiftshader
+
     tx = sampler.texels
     sx, tx_, sy, ty = derivs
-    px = np.sqrt(np.square(sx * tx.w0) + np.square(tx_ * tx.h0))
-    py = np.sqrt(np.square(sy * tx.w0) + np.square(ty * tx.h0))
-    major_x = px >= py
-    pmax = np.where(major_x, px, py)
-    pmin = np.where(major_x, py, px)
-    limit = F32(sampler.max_anisotropy)
-    ratio = np.ceil(pmax / pmin)  # x / 0 -> inf (limit), 0 / 0 -> NaN (one tap)
-    count = np.where(np.isnan(ratio), F32(1.0), np.fmin(np.fmax(ratio, F32(1.0)), limit))
-    count = np.floor(count).astype(np.int32)
-    lam = np.log2(pmax / count.astype(F32)).astype(F32)
+    dudx, dvdx = sx * tx.w0, tx_ * tx.h0
+    dudy, dvdy = sy * tx.w0, ty * tx.h0
+    px2 = dudx * dudx + dvdx * dvdx
+    py2 = dudy * dudy + dvdy * dvdy
+    major_x = px2 >= py2
+    pmax2 = np.where(major_x, px2, py2)
+    det = np.abs(dudx * dvdy - dudy * dvdx)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        aniso = pmax2 / det  # det 0: inf (the limit); 0 / 0: NaN (one tap)
+    limit = F32(min(sampler.max_anisotropy, 16.0))
+    aniso = np.where(np.isnan(aniso), F32(1.0), np.fmin(np.fmax(aniso, F32(1.0)), limit))
+    aniso = aniso.astype(F32)
+    lam = log2_sqrt_swiftshader((pmax2 / (aniso * aniso)).astype(F32))
     if bias is not None:
         lam += np.asarray(bias, dtype=F32)
-    return count, lam, major_x
+    count = np.rint(aniso).astype(np.int32)  # round half to even, as SwiftShader's RoundInt
+    return np.maximum(count, 1), lam, major_x
 
 
 def sample_anisotropic(
@@ -55,18 +68,19 @@ def sample_anisotropic(
     derivs: tuple[np.ndarray, ...],
     bias: np.ndarray | None,
 ) -> np.ndarray:
-    """(n, 4) float32: the mean of each lane's N taps along its major axis (module docstring).
-    ``ddx`` / ``ddy`` are the per-lane derivatives of ``coords``; ``derivs`` those of the
-    (face) coordinates the extents are measured in."""
+    """(n, 4) float32: the mean of each lane's N bilinear taps along its major axis (module
+    docstring).  ``ddx`` / ``ddy`` are the per-lane derivatives of the 2D ``coords``."""
     n = coords.shape[0]
     count, lam, major_x = anisotropy_taps(sampler, derivs, bias)
-    axis = np.where(major_x[:, None], ddx, ddy).astype(F32)
+    axis = np.where(major_x[:, None], ddx[:, :2], ddy[:, :2]).astype(F32)
     out = np.zeros((n, 4), dtype=F32)
     nf = count.astype(F32)
-    for i in range(1, int(count.max()) + 1):
-        lanes = np.flatnonzero(count >= i)
-        frac = F32(i) / (nf[lanes] + F32(1.0)) - F32(0.5)
-        tap = coords[lanes] + axis[lanes] * frac[:, None]
-        out[lanes] += sampler._sample(tap, lanes.size, lam[lanes], None, None, None)
+    for i in range(int(count.max()) if n else 0):
+        lanes = np.flatnonzero(count > i)
+        frac = (F32(i) + F32(0.5)) / nf[lanes] - F32(0.5)
+        s = coords[lanes, 0] + axis[lanes, 0] * frac
+        t = coords[lanes, 1] + axis[lanes, 1] * frac
+        # lambda <= 0 reads level 0 (the clamps of _minify), always bilinear
+        out[lanes] += sampler._minify(lam[lanes], None, s, t, None, True)
     out /= nf[:, None]
     return out

@@ -300,7 +300,7 @@ class TextureSampler:
             s, t = coords[:, 0], coords[:, 1]
             if want_derivs:
                 derivs = (ddx[:, 0], ddx[:, 1], ddy[:, 0], ddy[:, 1])
-        if self.anisotropic and derivs is not None and not quad:
+        if self.anisotropic and derivs is not None and not quad and not self.cube:
             from pywebgl.pipeline.anisotropic import sample_anisotropic
 
             return sample_anisotropic(self, coords, ddx, ddy, derivs, bias)

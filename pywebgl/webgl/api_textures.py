@@ -317,6 +317,10 @@ class TextureAPI:
         if found is None:
             return
         t, tex = found
+        if ifmt in TF.EXTENSION_FORMATS and ifmt not in TF.texture_formats(self):
+            # Chromium checks internalformat first: an extension's, not enabled, INVALID_VALUE
+            self._error(E.INVALID_VALUE, "texImage2D: internalformat needs its extension")
+            return
         if not self._check_format_type(f, ty, "texImage2D"):
             return
         if ifmt not in TF.texture_formats(self):

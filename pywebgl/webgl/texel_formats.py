@@ -47,6 +47,8 @@ DEPTH_FORMATS = {
     E.DEPTH_COMPONENT: (E.UNSIGNED_SHORT, E.UNSIGNED_INT),
     E.DEPTH_STENCIL: (UNSIGNED_INT_24_8_WEBGL,),
 }
+#: formats (= internal formats) only an extension defines
+EXTENSION_FORMATS = frozenset(SRGB_FORMATS) | frozenset(DEPTH_FORMATS)
 _DEPTH_EXT = "WEBGL_depth_texture"
 _SRGB_EXT = "EXT_sRGB"
 

@@ -1,6 +1,7 @@
 """EXT_texture_filter_anisotropic: TEXTURE_MAX_ANISOTROPY_EXT's rules and limit, and
-anisotropic filtering: N = min(ceil(Pmax / Pmin), max) taps along the major axis at the level
-of detail log2(Pmax / N) (the extension spec's example formula)."""
+anisotropic filtering as Chromium (SwiftShader) does it: A = min(Pmax^2 / area, max),
+N = round(A) bilinear taps spread evenly along the major axis at the level of detail
+log2(Pmax / A) (``pywebgl/pipeline/anisotropic.py``)."""
 
 from __future__ import annotations
 
@@ -64,8 +65,12 @@ def _striped_levels(width: int, height: int) -> list[np.ndarray]:
     ("aniso", "red"),
     [
         (1.0, 22),  # isotropic: rho = 4 -> level 2 (4 wide), s = 0.5 -> column 2
-        (16.0, 75),  # N = 4, lambda 0: level 0 columns 6, 7, 8, 9 -> mean 75
-        (2.0, 36),  # N = 2, lambda 1: level 1 columns 3 and 4 -> (31 + 41) / 2
+        # A = 16 / 4 = 4, N = 4, lambda 0: taps at s = 0.5 + 0.25 * (-3/8, -1/8, 1/8, 3/8),
+        # the centres of level-0 columns 6, 7, 8, 9 -> mean 75
+        (16.0, 75),
+        # A = 2, lambda = log2(4 / 2) = 1: level 1 (8 wide), taps at s = 0.5 -+ 1/16, the
+        # centres of columns 3 and 4 -> (31 + 41) / 2
+        (2.0, 36),
     ],
 )
 def test_taps_along_the_major_axis_hand_computed(aniso, red):
@@ -84,8 +89,8 @@ def test_taps_along_the_major_axis_hand_computed(aniso, red):
 
 def test_anisotropic_draw():
     """A 16x4 texture on a 4x4 canvas: 4 texels per pixel along x, 1 along y.  Pixel column 0
-    (s = 1/8, u = 2) averages level-0 columns 0..3 (red 15) with 16x anisotropy; isotropic
-    filtering reads level 2 (4x1), column 0 (red 2)."""
+    (s = 1/8) averages the centres of level-0 columns 0..3 (red 15) with 16x anisotropy;
+    isotropic filtering reads level 2 (4x1), column 0 (red 2)."""
     gl = context(4, 4)
     gl.getExtension("EXT_texture_filter_anisotropic")
     prog = program(gl)
@@ -99,3 +104,20 @@ def test_anisotropic_draw():
     np.testing.assert_array_equal(px[:, 0, 0], 15)
     # column 1: s = 3/8, u = 6 -> columns 4..7 -> mean 55
     np.testing.assert_array_equal(px[:, 1, 0], 55)
+
+
+def test_anisotropy_filters_bilinearly_even_when_isotropic():
+    """SwiftShader filters each tap bilinearly once anisotropy is on, whatever the filters
+    say: an isotropic footprint (N = 1) on a NEAREST texture blends neighbouring texels."""
+    img = np.zeros((1, 2, 4), np.uint8)
+    img[0, 1] = 255
+    snap = TextureSnapshot(E.TEXTURE_2D, [[img]], E.NEAREST, E.NEAREST, E.CLAMP_TO_EDGE,
+                           E.CLAMP_TO_EDGE, True, max_anisotropy=4.0)  # fmt: skip
+    sampler = TextureSampler(snap, compiled=None)
+    coords = np.array([[0.5, 0.5]], np.float32)
+    d = np.array([[0.1, 0.0]], np.float32), np.array([[0.0, 0.1]], np.float32)
+    got = sampler.sample(coords, ddx=d[0], ddy=d[1])
+    np.testing.assert_allclose(got[0], [0.5, 0.5, 0.5, 0.5], atol=1e-6)
+    iso = TextureSampler(TextureSnapshot(E.TEXTURE_2D, [[img]], E.NEAREST, E.NEAREST,
+                                         E.CLAMP_TO_EDGE, E.CLAMP_TO_EDGE, True), compiled=False)
+    np.testing.assert_array_equal(iso.sample(coords, ddx=d[0], ddy=d[1])[0], [1, 1, 1, 1])

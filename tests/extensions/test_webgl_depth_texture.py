@@ -30,7 +30,7 @@ def test_depth_formats_need_the_extension(gl, fmt, ty):
     f, t = enums(gl, fmt, ty)
     texture(gl)
     gl.texImage2D(gl.TEXTURE_2D, 0, f, 1, 1, 0, f, t, None)
-    assert gl.getError() == gl.INVALID_ENUM
+    assert gl.getError() == gl.INVALID_VALUE  # internalformat unknown (as Chromium)
     ext = gl.getExtension("WEBGL_depth_texture")
     assert ext.UNSIGNED_INT_24_8_WEBGL == U24_8
     gl.texImage2D(gl.TEXTURE_2D, 0, f, 1, 1, 0, f, t, None)
