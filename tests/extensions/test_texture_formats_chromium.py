@@ -36,3 +36,22 @@ def test_the_oracle_holds_drawn_pixels() -> None:
             assert len(np.unique(final.reshape(-1, 4), axis=0)) > 2, name
     errors = [int(a[0]) for a in ORACLE["texture_extension_errors"]["outputs"][:-1]]
     assert len(set(errors)) >= 3  # NO_ERROR, INVALID_ENUM, INVALID_VALUE, INVALID_OPERATION
+
+
+def _render(name: str, compiled: bool) -> np.ndarray:
+    from pywebgl import Canvas
+    from pywebgl.pipeline.software_renderer import SoftwareRenderer
+
+    spec = SCENES[name]
+    canvas = Canvas(spec.w, spec.h)
+    gl = canvas.getContext("webgl", dict(ATTRS), renderer=SoftwareRenderer(compiled=compiled))
+    spec.fn(gl)
+    return gl.readPixels(0, 0, spec.w, spec.h, gl.RGBA, gl.UNSIGNED_BYTE)
+
+
+@pytest.mark.parametrize("name", [n for n in SCENES if n != "texture_extension_errors"])
+def test_compiled_path_is_byte_identical(name: str) -> None:
+    """With the Numba kernels on, draws sampling the new storages / wrap mode / anisotropy
+    give the same bytes: their filtering is routed to the NumPy sampler."""
+    pytest.importorskip("numba", reason="the compiled path needs Numba (pip install '.[fast]')")
+    np.testing.assert_array_equal(_render(name, True), _render(name, False))
