@@ -1031,7 +1031,8 @@ def disjoint_primitives(setup: PrimitiveSetup, win: WindowVertices) -> bool:
 
 def _identity_key(snap: TextureSnapshot) -> tuple | None:
     """A cache key for textures whose sampler reads the level image itself (no copy): one
-    face, one level used (no mipmap filter or a single level), a C-contiguous uint8 image.
+    face, one level used (no mipmap filter or a single level), a C-contiguous uint8 (rgba8)
+    or float32 ("float" storage) image.
     Everything else a sampler derives (filters, wraps, completeness, size) is in the key, and
     the image is read live, so texSubImage2D or render-to-texture writing the array in place
     cannot make the cached sampler stale; a new image (texImage2D) is a new array, a new key.
@@ -1042,12 +1043,15 @@ def _identity_key(snap: TextureSnapshot) -> tuple | None:
     if snap.min_filter in gl.MIPMAP_FILTERS and len(levels[0]) > 1:
         return None
     img = levels[0][0]
-    if not (isinstance(img, np.ndarray) and img.dtype == np.uint8 and img.flags.c_contiguous):
+    # rgba8 bytes and float32 texels are read in place (texels.py); sRGB and depth levels are
+    # converted into a copy, which in-place writes would leave stale: never cached
+    live = {"rgba8": np.uint8, "float": np.float32}.get(snap.storage)
+    if not (isinstance(img, np.ndarray) and img.dtype == live and img.flags.c_contiguous):
         return None
-    if snap.storage != "rgba8" or snap.max_anisotropy != 1.0:
-        return None  # sRGB is decoded into a copy (texels.py); anisotropy is in no key
     return (
         "identity",
+        snap.storage,
+        snap.max_anisotropy,
         snap.target,
         snap.min_filter,
         snap.mag_filter,

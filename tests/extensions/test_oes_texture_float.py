@@ -224,3 +224,18 @@ def test_generate_mipmap_of_half_float_rounds_to_binary16(gl):
     mean = ((stored[0, 0] + stored[1, 0]) * 0.5 + (stored[0, 1] + stored[1, 1]) * 0.5) * 0.5
     got = level(gl, tex, 1).data[0, 0, 0]
     assert got == np.float32(mean).astype(np.float16).astype(np.float32)
+
+
+def test_float_level_written_in_place_is_seen_by_the_next_draw(gl):
+    """A single-level float texture is sampled in place (its sampler may be reused across
+    draws): writing the level's storage -- what rendering into it does -- shows up."""
+    gl.getExtension("OES_texture_float")
+    prog = program(gl)
+    tex = texture(gl)
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, 2, 2, 0, gl.RGBA, gl.FLOAT,
+                  np.full(16, 0.5, np.float32))  # fmt: skip
+    np.testing.assert_array_equal(draw_quad(gl, prog)[0, 0], [128, 128, 128, 128])
+    level(gl, tex).data[...] = 1.0
+    np.testing.assert_array_equal(draw_quad(gl, prog)[0, 0], [255, 255, 255, 255])
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, 2, 2, gl.RGBA, gl.FLOAT, np.zeros(16, np.float32))
+    np.testing.assert_array_equal(draw_quad(gl, prog)[0, 0], [0, 0, 0, 0])
