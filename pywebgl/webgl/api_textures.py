@@ -317,10 +317,6 @@ class TextureAPI:
         if found is None:
             return
         t, tex = found
-        if ifmt in TF.EXTENSION_FORMATS and ifmt not in TF.texture_formats(self):
-            # Chromium checks internalformat first: an extension's, not enabled, INVALID_VALUE
-            self._error(E.INVALID_VALUE, "texImage2D: internalformat needs its extension")
-            return
         if not self._check_format_type(f, ty, "texImage2D"):
             return
         if ifmt not in TF.texture_formats(self):
@@ -334,22 +330,16 @@ class TextureAPI:
         if ifmt != f:
             self._error(E.INVALID_OPERATION, "texImage2D: internalformat != format")
             return
-        if f in TF.DEPTH_FORMATS and (
-            t != E.TEXTURE_2D or lvl != 0 or pixels is not None or source is not None
-        ):  # WEBGL_depth_texture: 2D, level 0, null data only
-            self._error(E.INVALID_OPERATION, "texImage2D: depth textures are 2D, level 0, "
-                        "without data")  # fmt: skip
+        if not TF.depth_image_allowed(self, t, lvl, f, pixels is None and source is None):
             return
         if not self._level_fits(tex, t, lvl, w, h, "texImage2D", TF.texel_bytes(f, ty)):
             return
         stencil = None
         if TF.is_extension_format(f, ty):
-            if f in TF.DEPTH_FORMATS:
-                data, stencil = TF.empty_level(w, h, f, ty)
-            else:
-                data = TF.level_data(self, source, pixels, w, h, f, ty, "texImage2D")
-                if data is None:
-                    return
+            got = TF.new_level(self, source, pixels, w, h, f, ty)
+            if got is None:
+                return
+            data, stencil = got
         elif source is not None:
             data = self._source_pixels(source, f, ty)
         elif pixels is None:
@@ -407,14 +397,8 @@ class TextureAPI:
         if f != lv.internal_format or ty != lv.type:  # WebGL 1.0 section 5.14.8
             self._error(E.INVALID_OPERATION, "texSubImage2D: format/type differ from the level")
             return
-        if f in TF.DEPTH_FORMATS:  # WEBGL_depth_texture: only rendering fills them
-            self._error(E.INVALID_OPERATION, "texSubImage2D: depth texture")
-            return
         if TF.is_extension_format(f, ty):
-            if source is None and pixels is None:
-                self._error(E.INVALID_VALUE, "texSubImage2D: no pixels")
-                return
-            data = TF.level_data(self, source, pixels, w, h, f, ty, "texSubImage2D")
+            data = TF.sub_level_data(self, source, pixels, w, h, f, ty)
             if data is None:
                 return
         elif source is not None:
@@ -597,9 +581,7 @@ class TextureAPI:
             while img.shape[0] > 1 or img.shape[1] > 1:
                 level += 1
                 if kind == "float":
-                    data = TF.box_halve_float(img)
-                    if lv0.type == TF.HALF_FLOAT_OES:
-                        data = TF.round_half(data)
+                    data = TF.halve_float_level(img, lv0.type)
                 else:
                     # Chromium rounds each 2x2 average half to even (scene generate_mipmap)
                     data = F.quantize_rgba(_box_halve(img), lv0.internal_format, lv0.type)

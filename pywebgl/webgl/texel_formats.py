@@ -47,8 +47,6 @@ DEPTH_FORMATS = {
     E.DEPTH_COMPONENT: (E.UNSIGNED_SHORT, E.UNSIGNED_INT),
     E.DEPTH_STENCIL: (UNSIGNED_INT_24_8_WEBGL,),
 }
-#: formats (= internal formats) only an extension defines
-EXTENSION_FORMATS = frozenset(SRGB_FORMATS) | frozenset(DEPTH_FORMATS)
 _DEPTH_EXT = "WEBGL_depth_texture"
 _SRGB_EXT = "EXT_sRGB"
 
@@ -224,15 +222,51 @@ def level_data(
     return np.ascontiguousarray(data[::-1] if ps.unpack_flip_y else data)
 
 
-def box_halve_float(img: np.ndarray) -> np.ndarray:
+def halve_float_level(img: np.ndarray, gl_type: int) -> np.ndarray:
     """generateMipmap of float levels: the mean of 2x2 blocks in float32 (a dimension
-    already 1 stays 1)."""
+    already 1 stays 1), rounded to binary16 for HALF_FLOAT_OES."""
     out = img.astype(np.float32)
     if out.shape[0] > 1:
         out = (out[0::2] + out[1::2]) * np.float32(0.5)
     if out.shape[1] > 1:
         out = (out[:, 0::2] + out[:, 1::2]) * np.float32(0.5)
-    return np.ascontiguousarray(out)
+    out = np.ascontiguousarray(out)
+    return round_half(out) if gl_type == HALF_FLOAT_OES else out
+
+
+# -- texImage2D / texSubImage2D of the extension formats -----------------------------------------
+def depth_image_allowed(ctx: Any, target: int, level: int, fmt: int, no_data: bool) -> bool:
+    """WEBGL_depth_texture: depth textures are TEXTURE_2D, level 0, with null data; else
+    INVALID_OPERATION (recorded).  True for every other format."""
+    if fmt not in DEPTH_FORMATS or (target == E.TEXTURE_2D and level == 0 and no_data):
+        return True
+    ctx._error(E.INVALID_OPERATION, "texImage2D: depth textures are 2D, level 0, without data")
+    return False
+
+
+def new_level(
+    ctx: Any, source: np.ndarray | None, pixels: Any, w: int, h: int, fmt: int, gl_type: int
+) -> tuple[np.ndarray, np.ndarray | None] | None:
+    """texImage2D's (data, stencil) of an extension format, or None after an error."""
+    if fmt in DEPTH_FORMATS:
+        return empty_level(w, h, fmt, gl_type)
+    data = level_data(ctx, source, pixels, w, h, fmt, gl_type, "texImage2D")
+    return None if data is None else (data, None)
+
+
+def sub_level_data(
+    ctx: Any, source: np.ndarray | None, pixels: Any, w: int, h: int, fmt: int, gl_type: int
+) -> np.ndarray | None:
+    """texSubImage2D's data of an extension format, or None after an error: depth textures
+    INVALID_OPERATION (WEBGL_depth_texture: only rendering fills them), no data
+    INVALID_VALUE."""
+    if fmt in DEPTH_FORMATS:
+        ctx._error(E.INVALID_OPERATION, "texSubImage2D: depth texture")
+        return None
+    if source is None and pixels is None:
+        ctx._error(E.INVALID_VALUE, "texSubImage2D: no pixels")
+        return None
+    return level_data(ctx, source, pixels, w, h, fmt, gl_type, "texSubImage2D")
 
 
 # -- texture parameters the extensions add ------------------------------------------------------

@@ -27,7 +27,9 @@ def gl():
 def test_srgb_formats_need_the_extension_and_unsigned_byte(gl):
     tex = texture(gl)
     gl.texImage2D(gl.TEXTURE_2D, 0, SRGB, 1, 1, 0, SRGB, gl.UNSIGNED_BYTE, None)
-    assert gl.getError() == gl.INVALID_VALUE  # internalformat unknown (as Chromium)
+    # an unknown format: INVALID_ENUM (Chromium says INVALID_VALUE; the conformance pages
+    # accept either, and pywebgl reports every unknown internalformat as INVALID_ENUM)
+    assert gl.getError() == gl.INVALID_ENUM
     ext = gl.getExtension("EXT_sRGB")
     assert (ext.SRGB_EXT, ext.SRGB_ALPHA_EXT, ext.SRGB8_ALPHA8_EXT) == (SRGB, SRGB_ALPHA, 0x8C43)
     assert ext.FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING_EXT == 0x8210

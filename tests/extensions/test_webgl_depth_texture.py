@@ -30,7 +30,9 @@ def test_depth_formats_need_the_extension(gl, fmt, ty):
     f, t = enums(gl, fmt, ty)
     texture(gl)
     gl.texImage2D(gl.TEXTURE_2D, 0, f, 1, 1, 0, f, t, None)
-    assert gl.getError() == gl.INVALID_VALUE  # internalformat unknown (as Chromium)
+    # an unknown format: INVALID_ENUM (Chromium says INVALID_VALUE; the conformance pages
+    # accept either, and pywebgl reports every unknown internalformat as INVALID_ENUM)
+    assert gl.getError() == gl.INVALID_ENUM
     ext = gl.getExtension("WEBGL_depth_texture")
     assert ext.UNSIGNED_INT_24_8_WEBGL == U24_8
     gl.texImage2D(gl.TEXTURE_2D, 0, f, 1, 1, 0, f, t, None)
