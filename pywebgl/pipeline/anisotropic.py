@@ -26,6 +26,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from pywebgl.pipeline.lod import log2_sqrt_swiftshader
+
 if TYPE_CHECKING:
     from pywebgl.pipeline.sampler import TextureSampler
 
@@ -37,8 +39,6 @@ def anisotropy_taps(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Per lane: N (int32, 1..max), lambda (float32, bias included) and whether the major
     axis is screen x (bool)."""
-    from pywebgl.pipeline.sampler import log2_sqrt_swiftshader
-
     tx = sampler.texels
     sx, tx_, sy, ty = derivs
     dudx, dvdx = sx * tx.w0, tx_ * tx.h0
