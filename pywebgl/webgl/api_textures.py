@@ -335,22 +335,16 @@ class TextureAPI:
         if ifmt != f:
             self._error(E.INVALID_OPERATION, "texImage2D: internalformat != format")
             return
-        if f in TF.DEPTH_FORMATS and (
-            t != E.TEXTURE_2D or lvl != 0 or pixels is not None or source is not None
-        ):  # WEBGL_depth_texture: 2D, level 0, null data only
-            self._error(E.INVALID_OPERATION, "texImage2D: depth textures are 2D, level 0, "
-                        "without data")  # fmt: skip
+        if not TF.depth_image_allowed(self, t, lvl, f, pixels is None and source is None):
             return
         if not self._level_fits(tex, t, lvl, w, h, "texImage2D", TF.texel_bytes(f, ty)):
             return
         stencil = None
         if TF.is_extension_format(f, ty):
-            if f in TF.DEPTH_FORMATS:
-                data, stencil = TF.empty_level(w, h, f, ty)
-            else:
-                data = TF.level_data(self, source, pixels, w, h, f, ty, "texImage2D")
-                if data is None:
-                    return
+            got = TF.new_level(self, source, pixels, w, h, f, ty)
+            if got is None:
+                return
+            data, stencil = got
         elif source is not None:
             data = self._source_pixels(source, f, ty)
         elif pixels is None:
@@ -408,14 +402,8 @@ class TextureAPI:
         if f != lv.internal_format or ty != lv.type:  # WebGL 1.0 section 5.14.8
             self._error(E.INVALID_OPERATION, "texSubImage2D: format/type differ from the level")
             return
-        if f in TF.DEPTH_FORMATS:  # WEBGL_depth_texture: only rendering fills them
-            self._error(E.INVALID_OPERATION, "texSubImage2D: depth texture")
-            return
         if TF.is_extension_format(f, ty):
-            if source is None and pixels is None:
-                self._error(E.INVALID_VALUE, "texSubImage2D: no pixels")
-                return
-            data = TF.level_data(self, source, pixels, w, h, f, ty, "texSubImage2D")
+            data = TF.sub_level_data(self, source, pixels, w, h, f, ty)
             if data is None:
                 return
         elif source is not None:
@@ -559,9 +547,7 @@ class TextureAPI:
         if self._refuse_compressed(base, "generateMipmap"):
             return
         kind = TF.storage_kind(base.internal_format, base.type)
-        if kind in ("depth", "srgb8") or (
-            kind == "float" and not self._extension_enabled(TF.LINEAR_EXTENSIONS[base.type])
-        ):  # WEBGL_depth_texture, EXT_sRGB (WebGL 1); float: only when filterable
+        if not TF.can_generate_mipmap(self, base.internal_format, base.type):
             self._error(E.INVALID_OPERATION, "generateMipmap: format cannot be mipmapped")
             return
         if tex._target == E.TEXTURE_CUBE_MAP:
@@ -589,9 +575,7 @@ class TextureAPI:
             while img.shape[0] > 1 or img.shape[1] > 1:
                 level += 1
                 if kind == "float":
-                    data = TF.box_halve_float(img)
-                    if lv0.type == TF.HALF_FLOAT_OES:
-                        data = TF.round_half(data)
+                    data = TF.halve_float_level(img, lv0.type)
                 else:
                     # Chromium rounds each 2x2 average half to even (scene generate_mipmap)
                     data = F.quantize_rgba(_box_halve(img), lv0.internal_format, lv0.type)
