@@ -5,6 +5,7 @@
 //   node bin/pywebgl-page.js PAGE.html [--scenario FILE.json] [--out DIR] [--size WxH]
 //                                      [--frames N] [--dt MS]
 //   node bin/pywebgl-page.js --jobs JOBS.json        (the form `pywebgl js` / `replay --pages` use)
+//   node bin/pywebgl-page.js --session SESSION.json  (one page driven over stdin: `pywebgl batch`)
 //
 // Without --scenario: load the page (its scripts, body.onload, then every image and
 // XMLHttpRequest), step --frames frames (default 1) of --dt ms (default 16) and capture
@@ -14,9 +15,12 @@
 // "jobs": [{"name", "page", "actions", "files": {tag: file}}]}; events are written to stdout
 // as JSON lines.  Exit status: 0, 1 if a page failed to load or a scenario failed, 2 for a
 // usage error (one line on stderr).
+// SESSION.json: {"page", "epoch_ms", "seed", "forced_attributes", "size"}; the page then takes
+// one action a line on stdin and answers each on stdout (lib/page/session.js) until stdin ends.
 
 const fs = require('node:fs');
 const { runJobs } = require('../lib/page/run');
+const { runSession } = require('../lib/page/session');
 
 class UsageError extends Error {}
 
@@ -48,7 +52,7 @@ function readJSON(file, what) {
 }
 
 function parseArgs(argv) {
-  const args = { page: null, scenario: null, out: '.', size: null, frames: 1, dt: 16, jobs: null };
+  const args = { page: null, scenario: null, out: '.', size: null, frames: 1, dt: 16, jobs: null, session: null };
   for (let i = 0; i < argv.length; i++) {
     const arg = argv[i];
     const value = () => {
@@ -61,11 +65,14 @@ function parseArgs(argv) {
     else if (arg === '--frames') args.frames = wholeNumber(value(), '--frames');
     else if (arg === '--dt') args.dt = wholeNumber(value(), '--dt');
     else if (arg === '--jobs') args.jobs = value();
+    else if (arg === '--session') args.session = value();
     else if (arg.startsWith('-')) throw new UsageError(`unknown option ${arg}`);
     else if (args.page === null) args.page = arg;
     else throw new UsageError(`unexpected argument ${arg}`);
   }
-  if (args.jobs === null && args.page === null) throw new UsageError('expected PAGE.html (or --jobs FILE)');
+  if (args.jobs === null && args.session === null && args.page === null) {
+    throw new UsageError('expected PAGE.html (or --jobs FILE, or --session FILE)');
+  }
   return args;
 }
 
@@ -75,6 +82,18 @@ async function main() {
   let options;
   try {
     args = parseArgs(process.argv.slice(2));
+    if (args.session !== null) {
+      const spec = readJSON(args.session, 'session file');
+      if (!spec || typeof spec.page !== 'string') throw new UsageError(`session file ${args.session} needs "page"`);
+      const emit = (event) => process.stdout.write(`${JSON.stringify(event)}\n`);
+      return (await runSession(spec.page, process.stdin, {
+        epochMs: spec.epoch_ms,
+        seed: spec.seed,
+        forcedAttributes: spec.forced_attributes,
+        defaultSize: Array.isArray(spec.size) ? { width: spec.size[0], height: spec.size[1] } : null,
+        emit,
+      })) ? 0 : 1;
+    }
     if (args.jobs !== null) {
       const spec = readJSON(args.jobs, 'jobs file');
       if (!spec || !Array.isArray(spec.jobs) || typeof spec.out !== 'string') {

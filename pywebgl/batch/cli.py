@@ -1,9 +1,11 @@
-"""``pywebgl batch``: render frames 1..N of a lesson (optionally under a sweep of settings)
-into DIR, serially or on a dask.distributed cluster, resumable, with MP4/GIF assembly.
+"""``pywebgl batch``: render frames 1..N of a lesson or of an HTML page (optionally under a
+sweep of settings) into DIR, serially or on a dask.distributed cluster, resumable, with MP4/GIF
+assembly.
 
     pywebgl batch LESSON --frames N [--dt MS] [--set ID=VALUE ...] [--key CODE:FRAMES ...]
                   [--sweep ID=V1,V2,... ...] --out DIR [--mp4 OUT.mp4 [--fps F]] [--gif OUT.gif]
                   [--workers K | --scheduler ADDRESS] [--chunk C] [--resume] [-q]
+    pywebgl batch PAGE.html --frames N [--size WxH] ...  (the same options but --assets)
 
 Bad arguments exit with status 2, failed frames or a missing extra with 1, Ctrl-C with 130.
 """
@@ -36,24 +38,33 @@ def add_parser(subparsers: Any) -> None:
 
     p = subparsers.add_parser(
         "batch",
-        help="render many frames (and settings sweeps) of a lesson, on a dask cluster",
+        help="render many frames (and settings sweeps) of a lesson or page, on a dask cluster",
         description="Render frames 1..N of a lesson into DIR (frame i is pixel-identical to "
-        "'pywebgl render LESSON --frames i'), in parallel with dask.distributed.",
+        "'pywebgl render LESSON --frames i'), or of an HTML page through the JavaScript "
+        "runtime (frame i is pixel-identical to the capture of 'pywebgl js PAGE.html "
+        "--scenario S' where S sets the --set values, holds the --key keys and steps i "
+        "frames of --dt ms), in parallel with dask.distributed.  A page's chunk runs the "
+        "frames before it in full (a page cannot skip drawing); a lesson's only steps state.",
     )
-    p.add_argument("lesson", help="lesson name or number: lesson13, 13")
+    p.add_argument("lesson", metavar="LESSON|PAGE.html",
+                   help="lesson name or number (lesson13, 13), or an HTML WebGL page")
     p.add_argument("--frames", type=positive_int, required=True, metavar="N",
                    help="render frames 1..N")  # fmt: skip
     p.add_argument("--dt", type=non_negative_int, default=16, metavar="MS",
                    help="milliseconds per frame (default 16)")  # fmt: skip
     p.add_argument("--set", action="append", default=[], metavar="ID=VALUE", dest="settings",
-                   help="set a page control before the frames, repeatable")  # fmt: skip
+                   help="set a page control before the frames, repeatable (for a PAGE.html, "
+                   "true/false set a checkbox, other text is typed as the value)")  # fmt: skip
     p.add_argument("--key", action="append", default=[], metavar="CODE:FRAMES", dest="keys",
                    help="hold key CODE for the first FRAMES frames, repeatable")  # fmt: skip
     p.add_argument("--sweep", action="append", default=[], metavar="ID=V1,V2,...",
                    help="render every value of a control (one subfolder per combination of "
                    "all sweeps), repeatable")  # fmt: skip
     p.add_argument("--assets", metavar="DIR",
-                   help="load the original asset files from DIR (same path on every worker)")
+                   help="lessons only: load the original asset files from DIR (same path on "
+                   "every worker)")  # fmt: skip
+    p.add_argument("--size", metavar="WxH",
+                   help="PAGE.html only: size of canvases without width/height attributes")
     p.add_argument("--out", required=True, metavar="DIR", help="directory for the frames")
     p.add_argument("--mp4", metavar="OUT.mp4", help="also assemble the frames into an MP4")
     p.add_argument("--gif", metavar="OUT.gif", help="also assemble the frames into a GIF")

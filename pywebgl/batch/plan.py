@@ -35,7 +35,9 @@ MAX_DEFAULT_CHUNK = 50
 class SceneSpec:
     """A scene whose frames 1, 2, ... a :class:`~pywebgl.batch.source.FrameSource` renders.
 
-    ``kind`` selects the frame source (``"lesson"``: a Learning WebGL lesson by ``name``);
+    ``kind`` selects the frame source (``"lesson"``: a Learning WebGL lesson by ``name``;
+    ``"page"``: an HTML page, ``name`` its absolute path, ``size`` the ``--size`` of canvases
+    without width/height attributes);
     ``settings`` are applied in order after loading, as ``pywebgl render --set``; each
     ``(code, frames)`` in ``keys`` holds key ``code`` for the first ``frames`` frames.
     ``assets`` is an absolute directory (it must exist at that path on every worker) or None.
@@ -47,9 +49,10 @@ class SceneSpec:
     settings: tuple[Setting, ...] = ()
     keys: tuple[tuple[int, int], ...] = ()
     assets: str | None = None
+    size: tuple[int, int] | None = None
 
     def to_json(self) -> dict:
-        return {
+        out = {
             "kind": self.kind,
             "name": self.name,
             "dt": self.dt,
@@ -57,6 +60,9 @@ class SceneSpec:
             "keys": [[code, frames] for code, frames in self.keys],
             "assets": self.assets,
         }
+        if self.size is not None:
+            out["size"] = list(self.size)
+        return out
 
 
 @dataclass(frozen=True)

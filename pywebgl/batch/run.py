@@ -29,7 +29,8 @@ from pywebgl.batch.plan import (
     default_chunk_size,
     expand_sweeps,
 )
-from pywebgl.batch.task import ChunkResult, FrameError, keep_idle
+from pywebgl.batch.task import ChunkResult, FrameError, close_idle, keep_idle
+from pywebgl.lessons.cli import UsageError, parse_keys, parse_settings
 
 __all__ = ["BatchRun", "BatchUsageError", "missing_extra"]
 
@@ -53,8 +54,6 @@ def missing_extra(*, dask: bool, av: bool) -> bool:
 
 
 def _parse_sweep(lesson: object, item: str) -> tuple[str, list[bool | str]]:
-    from pywebgl.lessons.cli import UsageError, parse_settings
-
     cid, sep, raw = item.partition("=")
     if not sep or not cid or not raw:
         raise BatchUsageError(f"--sweep expects ID=V1,V2,..., got {item!r}")
@@ -67,12 +66,74 @@ def _parse_sweep(lesson: object, item: str) -> tuple[str, list[bool | str]]:
     return cid, values
 
 
+def is_page_argument(text: str) -> bool:
+    """Whether ``pywebgl batch``'s first argument names an HTML page (else a lesson)."""
+    return text.lower().endswith((".html", ".htm")) or Path(text).is_file()
+
+
+def _page_value(raw: str) -> bool | str:
+    word = raw.strip().lower()
+    return word == "true" if word in ("true", "false") else raw
+
+
+def _lesson_scene(args: argparse.Namespace) -> tuple:
+    from pywebgl.lessons import get_lesson
+
+    try:
+        lesson = get_lesson(args.lesson)
+    except KeyError:
+        raise BatchUsageError(
+            f"no lesson {args.lesson!r} (run 'pywebgl lessons' for the list, or give a "
+            f"PAGE.html)"
+        ) from None
+    if args.size is not None:
+        raise BatchUsageError("--size applies to a PAGE.html only (a lesson has its own size)")
+    try:
+        settings = parse_settings(lesson, args.settings)
+    except UsageError as exc:
+        raise BatchUsageError(str(exc)) from None
+    sweeps = [_parse_sweep(lesson, item) for item in args.sweep]
+    return "lesson", f"lesson{lesson.NUMBER:02d}", settings, sweeps, None
+
+
+def _page_scene(args: argparse.Namespace) -> tuple:
+    """A page's scene: its absolute path; ``--set``/``--sweep`` values become FORMAT.md ``set``
+    actions (``true``/``false``: a checkbox's ``checked``; other text: the control's value)."""
+    from pywebgl.pages.cli import _Usage, parse_size
+
+    page = Path(args.lesson)
+    if not page.is_file():
+        raise BatchUsageError(f"no such page {args.lesson!r}")
+    if args.assets is not None:
+        raise BatchUsageError("--assets does not apply to a page (the page loads its own files)")
+    try:
+        size = parse_size(args.size) if args.size is not None else None
+    except _Usage as exc:
+        raise BatchUsageError(str(exc)) from None
+    settings: list[tuple[str, bool | str]] = []
+    for item in args.settings:
+        cid, sep, raw = item.partition("=")
+        if not sep or not cid:
+            raise BatchUsageError(f"--set expects ID=VALUE, got {item!r}")
+        settings.append((cid, _page_value(raw)))
+    sweeps = []
+    for item in args.sweep:
+        cid, sep, raw = item.partition("=")
+        if not sep or not cid or not raw:
+            raise BatchUsageError(f"--sweep expects ID=V1,V2,..., got {item!r}")
+        values = [_page_value(v) for v in raw.split(",")]
+        if len(set(values)) != len(values):
+            raise BatchUsageError(f"--sweep {cid}: a value is listed twice")
+        sweeps.append((cid, values))
+    return "page", str(page.resolve()), settings, sweeps, size
+
+
 def _canonical_command(args: argparse.Namespace, lesson: str) -> list[str]:
     cmd = ["pywebgl", "batch", lesson, "--frames", str(args.frames), "--dt", str(args.dt)]
     for flag, values in (("--set", args.settings), ("--key", args.keys), ("--sweep", args.sweep)):
         for value in values:
             cmd += [flag, value]
-    for flag in ("assets", "out", "mp4", "gif", "fps", "workers", "scheduler", "chunk"):
+    for flag in ("assets", "size", "out", "mp4", "gif", "fps", "workers", "scheduler", "chunk"):
         value = getattr(args, flag)
         if value is not None:
             cmd += [f"--{flag}", str(value)]
@@ -120,21 +181,14 @@ class BatchRun:
 
     @classmethod
     def from_args(cls, args: argparse.Namespace, workers: int) -> BatchRun:
-        from pywebgl.lessons import get_lesson
-        from pywebgl.lessons.cli import UsageError, parse_keys, parse_settings
-
+        if is_page_argument(args.lesson):
+            kind, name, settings, sweeps, size = _page_scene(args)
+        else:
+            kind, name, settings, sweeps, size = _lesson_scene(args)
         try:
-            lesson = get_lesson(args.lesson)
-        except KeyError:
-            raise BatchUsageError(
-                f"no lesson {args.lesson!r} (run 'pywebgl lessons' for the list)"
-            ) from None
-        try:
-            settings = parse_settings(lesson, args.settings)
             keys = parse_keys(args.keys)
         except UsageError as exc:
             raise BatchUsageError(str(exc)) from None
-        sweeps = [_parse_sweep(lesson, item) for item in args.sweep]
         swept = [cid for cid, _ in sweeps]
         if len(set(swept)) != len(swept):
             raise BatchUsageError("--sweep: each control may be swept once")
@@ -154,8 +208,7 @@ class BatchRun:
                 raise BatchUsageError(f"cannot write {video!r}: no such directory")
         if args.fps is not None and args.mp4 is None and args.gif is None:
             raise BatchUsageError("--fps needs --mp4 or --gif")
-        name = f"lesson{lesson.NUMBER:02d}"
-        base = SceneSpec("lesson", name, args.dt, tuple(settings), tuple(keys), assets)
+        base = SceneSpec(kind, name, args.dt, tuple(settings), tuple(keys), assets, size)
         return cls(
             lesson=name, base=base, combinations=expand_sweeps(base, sweeps),
             frames=args.frames, out=out, workers=workers, scheduler=args.scheduler,
@@ -168,6 +221,12 @@ class BatchRun:
     # -- the run -------------------------------------------------------------------------------
     def execute(self, error: ErrorFn) -> int:
         """Render what is missing, write it, report; the exit status."""
+        try:
+            return self._execute(error)
+        finally:
+            close_idle()  # in-process sources (a page's Node session) end with the run
+
+    def _execute(self, error: ErrorFn) -> int:
         from pywebgl import __version__
 
         try:
@@ -276,14 +335,22 @@ class BatchRun:
         from pywebgl.batch.source import open_source
         from pywebgl.lessons.assets import AssetError
         from pywebgl.lessons.host import LessonScriptError
+        from pywebgl.pages.node import NodeSetupError
+        from pywebgl.pages.session import PageSessionError
 
         scene = self.combinations[0].scene
         try:
             source = open_source(scene)
-        except AssetError as exc:
+        except (AssetError, NodeSetupError) as exc:
             return error(str(exc), 1)
         except (LessonScriptError, ValueError) as exc:
             return error(f"the lesson page failed: {exc}", 1)
+        except PageSessionError as exc:
+            return error(f"the page failed: {exc}", 1)
+        page_errors = getattr(source, "page_errors", [])
+        if page_errors:
+            print(f"pywebgl: warning: the page reported {len(page_errors)} error(s) while "
+                  f"loading (above)", file=sys.stderr)  # fmt: skip
         if serial:
             keep_idle(scene, source)
         else:

@@ -7,8 +7,8 @@ counts the frames run.  Frame ``i`` is the ``i``-th call of either.
 
 :func:`open_source` builds the source for a :class:`~pywebgl.batch.plan.SceneSpec` by its
 ``kind``; :data:`SOURCES` maps kinds to classes.  ``"lesson"`` is :class:`LessonFrameSource`;
-a page run through the JavaScript runtime would register a second kind here, with the same
-contract, and everything else in ``pywebgl.batch`` would work unchanged.
+``"page"`` is :class:`~pywebgl.batch.page_source.PageFrameSource`, an HTML page run through
+the JavaScript runtime (whose ``skip()`` must still rasterize).
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ from typing import Protocol
 
 import numpy as np
 
+from pywebgl.batch.page_source import PageFrameSource
 from pywebgl.batch.plan import SceneSpec
 
 __all__ = ["SOURCES", "FrameSource", "LessonFrameSource", "open_source"]
@@ -83,7 +84,10 @@ class LessonFrameSource:
         self._host.close()
 
 
-SOURCES: dict[str, Callable[[SceneSpec], FrameSource]] = {"lesson": LessonFrameSource}
+SOURCES: dict[str, Callable[[SceneSpec], FrameSource]] = {
+    "lesson": LessonFrameSource,
+    "page": PageFrameSource,
+}
 
 
 def open_source(scene: SceneSpec) -> FrameSource:

@@ -27,7 +27,15 @@ import numpy as np
 from pywebgl.batch.plan import Chunk, SceneSpec
 from pywebgl.batch.source import FrameSource, open_source
 
-__all__ = ["ChunkResult", "FrameError", "FrameOutput", "pixel_sha256", "png_bytes", "render_chunk"]
+__all__ = [
+    "ChunkResult",
+    "FrameError",
+    "FrameOutput",
+    "close_idle",
+    "pixel_sha256",
+    "png_bytes",
+    "render_chunk",
+]
 
 FAIL_ENV = "PYWEBGL_BATCH_FAIL_FRAME"
 _IDLE_LIMIT = 2
@@ -104,6 +112,15 @@ def _keep_source(scene: SceneSpec, source: FrameSource) -> None:
         evicted = [_IDLE.pop(0)[1] for _ in range(len(_IDLE) - _IDLE_LIMIT)]
     for old in evicted:
         old.close()
+
+
+def close_idle() -> None:
+    """Close the sources this process keeps for reuse (a page's holds a Node process)."""
+    with _IDLE_LOCK:
+        idle = [source for _, source in _IDLE]
+        _IDLE.clear()
+    for source in idle:
+        source.close()
 
 
 def keep_idle(scene: SceneSpec, source: FrameSource) -> None:

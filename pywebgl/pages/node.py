@@ -24,9 +24,21 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-__all__ = ["NodeSetupError", "PageJob", "find_node", "node_package_dir", "run_jobs"]
+__all__ = [
+    "FORCED_ATTRIBUTES",
+    "NodeSetupError",
+    "PageJob",
+    "find_node",
+    "node_environment",
+    "node_package_dir",
+    "run_jobs",
+]
 
 RUNNER = Path("bin") / "pywebgl-page.js"
+#: The reference harness's determinism (FORMAT.md): what every page run here starts from.
+CLOCK_EPOCH_MS = 1_000_000
+RNG_SEED = 1
+FORCED_ATTRIBUTES: dict[str, Any] = {"preserveDrawingBuffer": True, "antialias": False}
 
 
 class NodeSetupError(RuntimeError):
@@ -65,12 +77,22 @@ def find_node() -> str:
     return node
 
 
+def node_environment() -> dict[str, str]:
+    """The environment for the page runtime: its bridge child (``python3 -m pywebgl.bridge``)
+    must import this very pywebgl, with this interpreter."""
+    env = dict(os.environ)
+    root = str(Path(__file__).resolve().parent.parent.parent)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (root, env.get("PYTHONPATH")) if p)
+    env.setdefault("PYWEBGL_PYTHON", sys.executable)
+    return env
+
+
 def run_jobs(
     jobs: list[PageJob],
     out_dir: Path,
     *,
-    clock_epoch_ms: int = 1_000_000,
-    rng_seed: int = 1,
+    clock_epoch_ms: int = CLOCK_EPOCH_MS,
+    rng_seed: int = RNG_SEED,
     context_attributes: dict[str, Any] | None = None,
     size: tuple[int, int] | None = None,
 ) -> Iterator[dict[str, Any]]:
@@ -83,18 +105,14 @@ def run_jobs(
         "seed": rng_seed,
         "forced_attributes": context_attributes
         if context_attributes is not None
-        else {"preserveDrawingBuffer": True, "antialias": False},
+        else FORCED_ATTRIBUTES,
         "size": list(size) if size else None,
         "jobs": [
             {"page": str(j.page), "actions": j.actions, "files": j.files, "name": j.name}
             for j in jobs
         ],
     }
-    env = dict(os.environ)
-    # the bridge child (python3 -m pywebgl.bridge) must import this very pywebgl
-    root = str(Path(__file__).resolve().parent.parent.parent)
-    env["PYTHONPATH"] = os.pathsep.join(p for p in (root, env.get("PYTHONPATH")) if p)
-    env.setdefault("PYWEBGL_PYTHON", sys.executable)
+    env = node_environment()
     with tempfile.TemporaryDirectory(prefix="pywebgl-pages-") as tmp:
         jobs_file = Path(tmp) / "jobs.json"
         jobs_file.write_text(json.dumps(spec), encoding="utf-8")
