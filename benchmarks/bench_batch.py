@@ -1,11 +1,11 @@
 """Benchmark ``pywebgl batch``: frames per second with ``--workers 0``, 1 and 2 (not a test).
 
-    python3 benchmarks/bench_batch.py [--lesson lesson13] [--frames 120] [--workers 0 1 2]
-                                      [--rounds 1] [--chunk C]
+    python3 benchmarks/bench_batch.py [--lesson lesson13 | --page PAGE.html] [--frames 120]
+                                      [--workers 0 1 2] [--rounds 1] [--chunk C]
 
 Each configuration runs ``python3 -m pywebgl batch LESSON --frames N --workers K --out TMP``
-as a user would, in a fresh process and a fresh output directory.  The table shows per
-configuration the wall-clock time of the whole command (process start, cluster start, the
+(or ``batch PAGE.html``, through the JavaScript runtime) as a user would, in a fresh process
+and a fresh output directory.  The table shows per configuration the wall-clock time of the whole command (process start, cluster start, the
 frames, the manifest), the rendering time that ``batch`` itself reports (from a running
 cluster to the last frame written), frames per second over each, the CPU time of the command
 and all its worker processes (steadier than wall clock when other work shares the machine),
@@ -57,7 +57,8 @@ def run_once(
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--lesson", default="lesson13")
+    parser.add_argument("--lesson", "--page", dest="lesson", default="lesson13",
+                        help="a lesson (lesson13) or an HTML page (PAGE.html)")
     parser.add_argument("--frames", type=int, default=120)
     parser.add_argument("--workers", type=int, nargs="+", default=[0, 1, 2])
     parser.add_argument("--rounds", type=int, default=1)

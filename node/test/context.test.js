@@ -61,6 +61,27 @@ test('destroy frees the context; later calls do nothing and throw nothing', () =
   assert.deepEqual(pixel(other, 0, 0), [255, 255, 255, 255])
 })
 
+test('typed-array results are made in the realm of the canvas\'s window', () => {
+  const { JSDOM } = require('jsdom')
+  const { window } = new JSDOM('<canvas></canvas>', { runScripts: 'outside-only' })
+  const canvas = window.document.querySelector('canvas')
+  const gl = createContext(4, 4, {}, { canvas })
+  gl.blendColor(0.25, 0.5, 0.75, 1)
+  const color = gl.getParameter(gl.BLEND_COLOR)
+  // the page's scripts see their window's Float32Array (js-test-pre.js shouldBeType)
+  assert.ok(window.eval('(v) => v instanceof Float32Array')(color))
+  assert.ok(!(color instanceof Float32Array))
+  assert.deepEqual(Array.from(color), [0.25, 0.5, 0.75, 1])
+  const attrib = gl.getVertexAttrib(0, gl.CURRENT_VERTEX_ATTRIB)
+  assert.ok(window.eval('(v) => v instanceof Float32Array && v.buffer instanceof ArrayBuffer')(attrib))
+  assert.deepEqual(Array.from(attrib), [0, 0, 0, 1])
+  assert.ok(window.eval('(v) => v instanceof Int32Array')(gl.getParameter(gl.VIEWPORT)))
+  // without a window (headless-gl's use) they are Node's own
+  const plain = createContext(4, 4)
+  assert.ok(plain.getParameter(plain.BLEND_COLOR) instanceof Float32Array)
+  assert.ok(plain.getParameter(plain.MAX_VIEWPORT_DIMS) instanceof Int32Array)
+})
+
 test('a canvas passed by the host is gl.canvas', () => {
   const canvas = new EventTarget()
   const gl = createContext(4, 4, {}, { canvas })
