@@ -157,14 +157,7 @@ class DrawAPI:
         target = self._framebuffer_target(fn)
         if target is None:
             return None
-        f = self._fixed
-        sf, sb = f.stencil_front, f.stencil_back
-        bits = 0xFF  # WebGL 1.0 section 6.10: front/back ref and masks must agree
-        if (
-            (sf.write_mask & bits) != (sb.write_mask & bits)
-            or (sf.value_mask & bits) != (sb.value_mask & bits)
-            or _clamp_ref(sf.ref) != _clamp_ref(sb.ref)
-        ):
+        if _stencil_faces_differ(self._fixed, target.stencil_bits):
             self._error(E.INVALID_OPERATION, f"{fn}: front/back stencil settings differ")
             return None
         if count == 0:
@@ -347,5 +340,18 @@ class DrawAPI:
         return pixels
 
 
-def _clamp_ref(ref: int) -> int:
-    return min(max(int(ref), 0), 0xFF)
+def _stencil_faces_differ(fixed: Any, stencil_bits: int) -> bool:
+    """WebGL 1.0 section 6.11 (Stencil Separate Mask and Reference Value): with the stencil
+    test enabled and a stencil buffer in the bound framebuffer, a draw is INVALID_OPERATION
+    when the front and back write masks, value masks (both masked to the s stencil bits) or
+    references (clamped to [0, 2^s - 1]) differ.  Without the test or the buffer, anything
+    goes (conformance misc/webgl-specific-stencil-settings)."""
+    if not fixed.stencil_test or stencil_bits <= 0:
+        return False
+    bits = (1 << stencil_bits) - 1
+    sf, sb = fixed.stencil_front, fixed.stencil_back
+    return (
+        (sf.write_mask & bits) != (sb.write_mask & bits)
+        or (sf.value_mask & bits) != (sb.value_mask & bits)
+        or min(max(int(sf.ref), 0), bits) != min(max(int(sb.ref), 0), bits)
+    )

@@ -169,11 +169,12 @@ class StateAPI:
         self._fixed.depth_func = f
 
     def depthRange(self: Any, zNear: float, zFar: float) -> None:
-        n, f = V.clampf(zNear), V.clampf(zFar)
-        if n > f:  # WebGL 1.0 section 6.12
+        # WebGL 1.0 section 6.12: the arguments as given must satisfy zNear <= zFar (before
+        # clamping: depthRange(20, 10) is an error although both clamp to 1)
+        if float(zNear) > float(zFar):
             self._error(E.INVALID_OPERATION, "depthRange: zNear > zFar")
             return
-        self._fixed.depth_range = (n, f)
+        self._fixed.depth_range = (V.clampf(zNear), V.clampf(zFar))
 
     # -- stencil (ES 2.0.25 section 4.1.4) ----------------------------------------------------
     def _stencil_faces(self: Any, face: int) -> list:

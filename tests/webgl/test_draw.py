@@ -10,7 +10,8 @@ Checklist (ES 2.0.25 sections 2.8, 4.2.3, 4.3.1; WebGL 1.0 sections 5.14.11-5.14
 - [x] drawElements: bad type (UNSIGNED_INT without the extension) -> INVALID_ENUM; negative
       count/offset -> INVALID_VALUE; misaligned offset, no element buffer, indices past the
       buffer, index past an attribute's data -> INVALID_OPERATION; OES_element_index_uint
-- [x] front/back stencil ref/mask mismatch -> INVALID_OPERATION (WebGL 6.10)
+- [x] front/back stencil ref/mask mismatch -> INVALID_OPERATION with the stencil test on and a
+  stencil buffer bound (WebGL 6.11)
 - [x] texture bound to a sampler and attached to the framebuffer -> INVALID_OPERATION
 - [x] two sampler types on one unit -> INVALID_OPERATION
 - [x] the DrawCall snapshot: mode/first/count, int64 indices, attribute sources (enabled and
@@ -175,14 +176,51 @@ def test_draw_elements_errors(gl, drawing):
     assert gl.renderer.draws[-1].indices.tolist() == [2, 0, 1]
 
 
+def _framebuffer(gl, with_stencil: bool):
+    """A bound 8x6 FBO with a colour renderbuffer and, if asked, an 8-bit stencil one."""
+    fb = gl.createFramebuffer()
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb)
+    formats = [(gl.RGBA4, gl.COLOR_ATTACHMENT0)]
+    if with_stencil:
+        formats.append((gl.STENCIL_INDEX8, gl.STENCIL_ATTACHMENT))
+    for fmt, attachment in formats:
+        rb = gl.createRenderbuffer()
+        gl.bindRenderbuffer(gl.RENDERBUFFER, rb)
+        gl.renderbufferStorage(gl.RENDERBUFFER, fmt, 8, 6)
+        gl.framebufferRenderbuffer(gl.FRAMEBUFFER, attachment, gl.RENDERBUFFER, rb)
+    assert gl.checkFramebufferStatus(gl.FRAMEBUFFER) == gl.FRAMEBUFFER_COMPLETE
+    return fb
+
+
 def test_stencil_mismatch(gl, drawing):
+    # WebGL 1.0 section 6.11: only with the stencil test on and a stencil buffer bound (the
+    # fixture's default framebuffer has one)
     gl.stencilFuncSeparate(gl.BACK, gl.ALWAYS, 1, 0xFF)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)  # the stencil test is off: anything goes
+    assert errors(gl) == [] and len(gl.renderer.draws) == 1
+    gl.enable(gl.STENCIL_TEST)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    assert errors(gl) == [gl.INVALID_OPERATION]
+    _framebuffer(gl, with_stencil=False)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)  # the test is on, but there is no stencil buffer
+    assert errors(gl) == [] and len(gl.renderer.draws) == 2
+    _framebuffer(gl, with_stencil=True)
     gl.drawArrays(gl.TRIANGLES, 0, 3)
     assert errors(gl) == [gl.INVALID_OPERATION]
     gl.stencilFuncSeparate(gl.BACK, gl.NEVER, 0, 0xFFFFFFFF)  # func may differ
     gl.stencilMaskSeparate(gl.FRONT, 0x1FF)  # equal once masked to 8 bits
     gl.drawArrays(gl.TRIANGLES, 0, 3)
-    assert len(gl.renderer.draws) == 1
+    assert len(gl.renderer.draws) == 3
+    gl.stencilMaskSeparate(gl.FRONT, 0x1FE)  # 0xFE != 0xFF in 8 bits
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    assert errors(gl) == [gl.INVALID_OPERATION]
+    gl.stencilMask(0xFF)
+    gl.stencilFuncSeparate(gl.FRONT, gl.ALWAYS, 256, 0xFF)  # refs clamp to [0, 255]
+    gl.stencilFuncSeparate(gl.BACK, gl.ALWAYS, 1000, 0x1FF)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    gl.stencilFuncSeparate(gl.BACK, gl.ALWAYS, -1, 0xFF)  # clamps to 0: differs
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    assert errors(gl) == [gl.INVALID_OPERATION] and len(gl.renderer.draws) == 4
 
 
 def test_texture_snapshots_and_feedback(gl, drawing):

@@ -140,6 +140,12 @@ def test_depth_state(gl):
     gl.depthRange(0.75, 0.25)
     assert errors(gl) == [gl.INVALID_OPERATION]
     assert list(gl.getParameter(gl.DEPTH_RANGE)) == [0.0, 0.5]
+    gl.depthRange(20, 10)  # compared as given, not after clamping (both would clamp to 1)
+    assert errors(gl) == [gl.INVALID_OPERATION]
+    gl.depthRange(10, 20)
+    assert list(gl.getParameter(gl.DEPTH_RANGE)) == [1.0, 1.0]
+    gl.depthRange(-5, -5)
+    assert list(gl.getParameter(gl.DEPTH_RANGE)) == [0.0, 0.0]
 
 
 def test_stencil_state(gl):
