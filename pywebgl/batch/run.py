@@ -258,7 +258,7 @@ class BatchRun:
                     return failed
             with executor:
                 ready = time.perf_counter()
-                size = self.chunk or default_chunk_size(total - kept, executor.workers)
+                size = self.chunk or self._default_chunk(total - kept, executor.workers)
                 chunks = [
                     chunk
                     for c in self.combinations
@@ -290,6 +290,14 @@ class BatchRun:
             return self._assemble(error)
         except KeyboardInterrupt:
             return error("interrupted while assembling the video; the frames are all written", 130)
+
+    def _default_chunk(self, frames_to_render: int, workers: int) -> int:
+        """A page's fast-forward runs every frame before the chunk in full (page_source.py),
+        so splitting one combination across workers repeats its frames: a page's
+        combinations are rendered whole, one task each (parallel across a --sweep)."""
+        if self.base.kind == "page":
+            return self.frames
+        return default_chunk_size(frames_to_render, workers)
 
     def _missing(self, combination: Combination) -> list[int]:
         records = self._manifest.records
