@@ -170,7 +170,10 @@ function generate (m) {
   const lost = lostValue(m)
   if (CREATES.has(m.name)) {
     const cls = m.returns.name
-    lines.push('if (s.lost) return null')
+    // lost: a new object that Python never sees, so after a restore it is another
+    // context's object (INVALID_OPERATION), and meanwhile is*() answers false (the current
+    // suite's context-lost.html expects non-null objects; the IDL makes them non-nullable)
+    lines.push(`if (s.lost) return new classes.${cls}(TOKEN, s.bridge.nextId++, this)`)
     lines.push('const id = s.bridge.nextId++')
     lines.push(`const obj = new classes.${cls}(TOKEN, id, this)`)
     lines.push('s.bridge.track(id, obj)')
@@ -242,8 +245,11 @@ proto.texImage2D = function texImage2D (target, level, internalformat, a3, a4, a
   if (n === 6) {
     const t = C.ulong(target); const l = C.long(level); const f = C.long(internalformat)
     const fmt = C.ulong(a3); const ty = C.ulong(a4)
+    if (s.lost) { // converted, then nothing (no pixels read, no blob sent)
+      if (!images.isTexImageSource(a5)) throw images.notASource('texImage2D')
+      return
+    }
     const src = images.sourceArg(s, a5, 'texImage2D', this)
-    if (s.lost) return
     s.queue(`,${TEX_IMAGE_SOURCE},${t},${l},${f},${fmt},${ty},${src}`)
   } else if (n >= 9) {
     const t = C.ulong(target); const l = C.long(level); const f = C.long(internalformat)
@@ -264,8 +270,11 @@ proto.texSubImage2D = function texSubImage2D (target, level, x, y, a4, a5, a6, a
   if (n === 7) {
     const t = C.ulong(target); const l = C.long(level); const xo = C.long(x); const yo = C.long(y)
     const fmt = C.ulong(a4); const ty = C.ulong(a5)
+    if (s.lost) { // converted, then nothing (no pixels read, no blob sent)
+      if (!images.isTexImageSource(a6)) throw images.notASource('texSubImage2D')
+      return
+    }
     const src = images.sourceArg(s, a6, 'texSubImage2D', this)
-    if (s.lost) return
     s.queue(`,${TEX_SUB_SOURCE},${t},${l},${xo},${yo},${fmt},${ty},${src}`)
   } else if (n >= 9) {
     const t = C.ulong(target); const l = C.long(level); const xo = C.long(x); const yo = C.long(y)

@@ -51,4 +51,22 @@ function sourceArg (s, src, name) {
   return `[${s.bridge.blob(bytes, 2)},${w},${h}]`
 }
 
-module.exports = { registerImageSource, sourceArg, asPixels, PIXELS }
+// Whether `src` converts to the IDL's TexImageSource, without reading its pixels: what a lost
+// context checks before returning (WebGL 1.0 section 5.15.2: the arguments are converted,
+// then the call does nothing).  Elements count by tag (an <img> or <video> that shows
+// nothing yet is still one), as do ImageData-shaped objects and pixel sources.
+function isTexImageSource (src) {
+  if (src === null || typeof src !== 'object') return false
+  if (typeof src[PIXELS] === 'function') return true
+  const tag = typeof src.tagName === 'string' ? src.tagName.toUpperCase() : ''
+  if (tag === 'IMG' || tag === 'CANVAS' || tag === 'VIDEO') return true
+  const cls = bufferClass(src.data)
+  return (cls === 'Uint8ClampedArray' || cls === 'Uint8Array') && typeof src.width === 'number'
+}
+
+// The TypeError texImage2D/texSubImage2D throw when isTexImageSource is false
+function notASource (name) {
+  return new TypeError(`Failed to execute '${name}' on 'WebGLRenderingContext': the source is not an ImageData, image or canvas`)
+}
+
+module.exports = { registerImageSource, sourceArg, asPixels, isTexImageSource, notASource, PIXELS }

@@ -40,7 +40,18 @@ test('kill -9 of the bridge: contexts are lost, events fire, no hang, no throw',
   assert.equal(other.isContextLost(), true)
   assert.equal(other.getError(), gl.CONTEXT_LOST_WEBGL)
   // every call answers the lost-context default and throws nothing
-  assert.equal(gl.createBuffer(), null)
+  // create* still give objects (the IDL's non-nullable returns), which is*() disowns
+  const made = [gl.createBuffer(), gl.createTexture(), gl.createProgram(), gl.createShader(gl.VERTEX_SHADER),
+    gl.createFramebuffer(), gl.createRenderbuffer()]
+  assert.deepEqual(made.map(o => o.constructor.name), ['WebGLBuffer', 'WebGLTexture', 'WebGLProgram',
+    'WebGLShader', 'WebGLFramebuffer', 'WebGLRenderbuffer'])
+  assert.equal(gl.isBuffer(made[0]), false)
+  gl.bindBuffer(gl.ARRAY_BUFFER, made[0])
+  // texImage2D of any TexImageSource does nothing, even one with no pixels yet (a <video>)
+  const video = { tagName: 'VIDEO' }
+  gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, gl.RGBA, gl.UNSIGNED_BYTE, video)
+  gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, gl.RGBA, gl.UNSIGNED_BYTE, video)
+  assert.throws(() => gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, gl.RGBA, gl.UNSIGNED_BYTE, 7), TypeError)
   assert.equal(gl.getParameter(gl.VIEWPORT), null)
   assert.equal(gl.isBuffer(buf), false)
   assert.equal(gl.getAttribLocation(p, 'x'), -1)
@@ -103,8 +114,13 @@ test('loss reported by pywebgl itself (WEBGL_lose_context) reaches JavaScript', 
   assert.equal(fired, 1)
   let restored = 0
   canvas.addEventListener('webglcontextrestored', () => restored++)
+  const whileLost = gl.createTexture()
   ext.restoreContext() // reaches Python although the context is lost
   assert.equal(gl.isContextLost(), false)
+  // an object made while lost belongs to no context Python knows: another context's object
+  gl.bindTexture(gl.TEXTURE_2D, whileLost)
+  assert.equal(gl.getError(), gl.INVALID_OPERATION)
+  assert.equal(gl.isTexture(whileLost), false)
   await new Promise(resolve => setImmediate(resolve))
   assert.equal(restored, 1)
 })
