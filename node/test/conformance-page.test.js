@@ -86,3 +86,8 @@ test('a pywebgl context in the window: canvas, instanceof, enumerable methods, r
     assert.deepEqual(run('pages/webgl-context.html').result,
       { complete: true, pass: 5, fail: 0, skip: 0, error: null });
   });
+
+test('a child frame gets the page\'s WebGL globals; leaving a document releases its contexts', () => {
+  assert.deepEqual(run('pages/frames.html').result,
+    { complete: true, pass: 4, fail: 0, skip: 0, error: null });
+});

@@ -24,7 +24,23 @@ function installCanvas(window, reasons) {
     if (kind === '2d') context = new CanvasRenderingContext2D(this);
     else if (kind === 'webgl') context = createWebGL(this, attrs, reasons);
     if (context) this[CONTEXT] = { kind, context };
+    if (context && kind === 'webgl') webglContexts.push(context);
     return context;
+  };
+
+  // A window that goes away (an <iframe> navigated or removed) releases its WebGL contexts,
+  // as a browser frees a discarded document's (conformance context-release-upon-reload).
+  const webglContexts = [];
+  const close = window.close;
+  window.close = function closeWindow(...args) {
+    for (const gl of webglContexts.splice(0)) {
+      try {
+        if (typeof gl.destroy === 'function') gl.destroy();
+      } catch (ignored) {
+        // already lost or destroyed
+      }
+    }
+    return close.apply(this, args);
   };
 
   for (const name of ['width', 'height']) {

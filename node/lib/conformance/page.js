@@ -65,13 +65,33 @@ function installWebGLClasses(window) {
 }
 
 // Scripts, stylesheets and frames come from local files only; anything else fails clearly.
+// An <iframe>'s window exists when its document is fetched and is parsed after: `onFrame`
+// gets it then, so the child's scripts find the same globals the page has.
 class LocalResourceLoader extends ResourceLoader {
+  constructor(onFrame) {
+    super();
+    this.onFrame = onFrame;
+  }
+
   fetch(url, options) {
     if (!url.startsWith('file:')) {
       return Promise.reject(new Error(`conformance runner: no network access (${url})`));
     }
+    const element = options && options.element;
+    if (element && (element.localName === 'iframe' || element.localName === 'frame') && element.contentWindow) {
+      this.onFrame(element.contentWindow);
+    }
     return super.fetch(url, options);
   }
+}
+
+// What every window of the page (the page and its frames) gets before its scripts run.
+function installWindow(window, reasons, log) {
+  installPostMessage(window);
+  installClosureLoader(window, log);
+  installWebGLClasses(window);
+  installCanvas(window, reasons);
+  installImages(window);
 }
 
 // "file:line" of the first stack frame inside the suite, relative to `root`.
@@ -138,7 +158,7 @@ function runPage(root, page, done, { log = () => {}, progress = () => {} } = {})
   const dom = new JSDOM(html, {
     url: `${pathToFileURL(file).href}?webglVersion=1&quiet=1`,
     runScripts: 'dangerously',
-    resources: new LocalResourceLoader(),
+    resources: new LocalResourceLoader((frameWindow) => installWindow(frameWindow, reasons, log)),
     pretendToBeVisual: true,
     includeNodeLocations: true, // inline scripts' errors then carry the HTML file's line numbers
     virtualConsole,
@@ -165,11 +185,7 @@ function runPage(root, page, done, { log = () => {}, progress = () => {} } = {})
         if (loadSeen) event.stopImmediatePropagation();
         loadSeen = true;
       }, { capture: true });
-      installPostMessage(window);
-      installClosureLoader(window, log);
-      installWebGLClasses(window);
-      installCanvas(window, reasons);
-      installImages(window);
+      installWindow(window, reasons, log);
     },
   });
   return { finish, window: dom.window };
