@@ -88,3 +88,17 @@ test('bin/pywebgl-page.js runs a scenario file and writes DIR/<tag>.png', () => 
   assert.equal(png.subarray(1, 4).toString(), 'PNG');
   assert.equal(png.readUInt32BE(16), 64); // IHDR width
 });
+
+test('a canvas 0 pixels wide or high gets a drawing buffer 1 pixel in that dimension', () => {
+  const { GLAdapter } = require('../lib/page/gl-adapter');
+  const adapter = new GLAdapter((message) => assert.fail(message));
+  const gl = adapter.createContext(null, 0, 0, {});
+  assert.deepEqual([gl.drawingBufferWidth, gl.drawingBufferHeight], [1, 1]);
+  assert.equal(gl.isContextLost(), false);
+  adapter.resize(gl, 2, 0);
+  assert.deepEqual([gl.drawingBufferWidth, gl.drawingBufferHeight], [2, 1]);
+  adapter.resize(gl, 0, 5);
+  assert.deepEqual([gl.drawingBufferWidth, gl.drawingBufferHeight], [1, 5]);
+  assert.equal(gl.getError(), gl.NO_ERROR);
+  gl.destroy();
+});

@@ -6,7 +6,7 @@
 // to texImage2D / drawImage.
 
 const { CanvasRenderingContext2D, ImageData, PIXELS } = require('./canvas2d.js');
-const { createWebGL } = require('./webgl.js');
+const { createWebGL, resizeWebGL } = require('./webgl.js');
 const { encodePNG } = require('../page/png.js');
 
 const CONTEXT = Symbol('conformance.canvasContext');
@@ -54,11 +54,11 @@ function installCanvas(window, reasons) {
         const current = this[CONTEXT];
         if (!current) return;
         if (current.kind === '2d') current.context._reset();
-        else if (typeof current.context.resize === 'function') {
+        else {
           // A size the bridge refuses (0x0) must not make the attribute setter throw (HTML
           // setters do not): the drawing buffer keeps its size and the page's result says why.
           try {
-            current.context.resize(this.width, this.height);
+            resizeWebGL(current.context, this.width, this.height);
           } catch (error) {
             reasons.push(`canvas resize to ${this.width}x${this.height} failed: ${error.message}`);
           }

@@ -10,6 +10,7 @@ const path = require('path');
 const { GLAdapter } = require('../page/gl-adapter.js');
 
 let loaded;
+const ADAPTER = Symbol('pywebgl.conformance.adapter');
 
 function bridgePackage() {
   if (loaded === undefined) {
@@ -27,7 +28,7 @@ function bridgePackage() {
 // `reasons` collects why, for the page's result line.
 function createWebGL(canvas, attrs, reasons) {
   const adapter = new GLAdapter((reason) => reasons.push(`WebGL unavailable: ${reason}`));
-  const gl = adapter.createContext(canvas, canvas.width || 300, canvas.height || 150, attrs || {});
+  const gl = adapter.createContext(canvas, canvas.width, canvas.height, attrs || {});
   if (!gl) {
     if (bridgePackage()) reasons.push('WebGL unavailable: createContext returned null');
     return null;
@@ -40,7 +41,13 @@ function createWebGL(canvas, attrs, reasons) {
       Object.defineProperty(gl, name, { ...property, enumerable: true });
     }
   }
+  gl[ADAPTER] = adapter;
   return gl;
+}
+
+// The adapter that made a context: resizes go through it (its size rules)
+function resizeWebGL(gl, width, height) {
+  (gl[ADAPTER] || new GLAdapter(() => {})).resize(gl, width, height);
 }
 
 // Decoded RGBA pixels of an image file's bytes (Pillow, through the package).
@@ -49,4 +56,4 @@ function decodeImage(bytes) {
   return new GLAdapter(() => {}).decodeImage(bytes);
 }
 
-module.exports = { createWebGL, decodeImage, bridgePackage };
+module.exports = { createWebGL, resizeWebGL, decodeImage, bridgePackage };

@@ -17,6 +17,11 @@ const PIXELS = Symbol.for('pywebgl.pixels');
 
 let packageModule; // undefined: not loaded yet; null: not available
 
+// A canvas 0 pixels wide or high still has a drawing buffer, 1 pixel in that dimension, as
+// browsers make it (WebGL 1.0 section 2.2 lets the buffer differ from the requested size;
+// conformance context/zero-sized-canvas.html expects 1).
+const bufferSize = (n) => Math.max(1, Number(n) >>> 0);
+
 function loadPackage() {
   if (packageModule === undefined) {
     try {
@@ -43,7 +48,7 @@ class GLAdapter {
       this.report('getContext: the pywebgl Node package (node/index.js) is not available');
       return null;
     }
-    const gl = createContext(width, height, attributes, { canvas });
+    const gl = createContext(bufferSize(width), bufferSize(height), attributes, { canvas });
     if (!gl) return null; // createContext said why on stderr
     if (gl.canvas !== canvas) {
       Object.defineProperty(gl, 'canvas', { value: canvas, configurable: true, enumerable: true });
@@ -52,11 +57,12 @@ class GLAdapter {
   }
 
   resize(gl, width, height) {
+    const [w, h] = [bufferSize(width), bufferSize(height)];
     if (typeof gl.resize === 'function') {
-      gl.resize(width, height);
+      gl.resize(w, h);
     } else {
       const ext = gl.getExtension('STACKGL_resize_drawingbuffer');
-      if (ext) ext.resize(width, height);
+      if (ext) ext.resize(w, h);
     }
   }
 
