@@ -7,6 +7,7 @@ const C = require('./convert')
 const { TABLE, OVERLOADS } = require('./idl')
 const { classes, extensionClass, TOKEN, ID, CTX } = require('./objects')
 const { decodeResult } = require('./results')
+const { realmArray, realmObject } = require('./realm')
 const images = require('./images')
 
 const STATE = Symbol('pywebgl.state')
@@ -173,7 +174,8 @@ function generate (m) {
     // lost: a new object that Python never sees, so after a restore it is another
     // context's object (INVALID_OPERATION), and meanwhile is*() answers false (the current
     // suite's context-lost.html expects non-null objects; the IDL makes them non-nullable)
-    lines.push(`if (s.lost) return new classes.${cls}(TOKEN, s.bridge.nextId++, this)`)
+    // (a destroy()ed context, headless-gl's, answers null as before)
+    lines.push(`if (s.lost) return s.destroyed ? null : new classes.${cls}(TOKEN, s.bridge.nextId++, this)`)
     lines.push('const id = s.bridge.nextId++')
     lines.push(`const obj = new classes.${cls}(TOKEN, id, this)`)
     lines.push('s.bridge.track(id, obj)')
@@ -337,12 +339,12 @@ proto.isContextLost = function isContextLost () { return state(this).lost }
 
 proto.getContextAttributes = function getContextAttributes () {
   const s = state(this)
-  return s.lost ? null : Object.assign({}, s.attrs)
+  return s.lost ? null : realmObject(s, Object.assign({}, s.attrs)) // a new object each call
 }
 
 proto.getSupportedExtensions = function getSupportedExtensions () {
   const s = state(this)
-  return s.lost ? null : s.extensionNames.concat(STACKGL)
+  return s.lost ? null : realmArray(s, s.extensionNames.concat(STACKGL))
 }
 
 proto.getExtension = function getExtension (name) {

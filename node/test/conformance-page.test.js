@@ -91,3 +91,8 @@ test('a child frame gets the page\'s WebGL globals; leaving a document releases 
   assert.deepEqual(run('pages/frames.html').result,
     { complete: true, pass: 4, fail: 0, skip: 0, error: null });
 });
+
+test('an <img> without pixels and a <video> are TexImageSources of 0x0 pixels', () => {
+  assert.deepEqual(run('pages/empty-sources.html').result,
+    { complete: true, pass: 5, fail: 0, skip: 0, error: null });
+});

@@ -61,7 +61,7 @@ test('destroy frees the context; later calls do nothing and throw nothing', () =
   assert.deepEqual(pixel(other, 0, 0), [255, 255, 255, 255])
 })
 
-test('typed-array results are made in the realm of the canvas\'s window', () => {
+test('typed arrays, sequences and dictionaries are made in the realm of the canvas\'s window', () => {
   const { JSDOM } = require('jsdom')
   const { window } = new JSDOM('<canvas></canvas>', { runScripts: 'outside-only' })
   const canvas = window.document.querySelector('canvas')
@@ -76,10 +76,20 @@ test('typed-array results are made in the realm of the canvas\'s window', () => 
   assert.ok(window.eval('(v) => v instanceof Float32Array && v.buffer instanceof ArrayBuffer')(attrib))
   assert.deepEqual(Array.from(attrib), [0, 0, 0, 1])
   assert.ok(window.eval('(v) => v instanceof Int32Array')(gl.getParameter(gl.VIEWPORT)))
+  // sequences and dictionaries too: Array.prototype additions and Object.prototype are the page's
+  const program = gl.createProgram()
+  const shader = gl.createShader(gl.VERTEX_SHADER)
+  gl.attachShader(program, shader)
+  window.eval('Array.prototype.has = function (v) { return this.indexOf(v) !== -1 }')
+  assert.ok(gl.getAttachedShaders(program).has(shader))
+  assert.ok(window.eval('(v) => v instanceof Array')(gl.getSupportedExtensions()))
+  assert.ok(window.eval('(v) => Object.getPrototypeOf(v) === Object.prototype')(gl.getContextAttributes()))
+  assert.equal(gl.getContextAttributes().alpha, true)
   // without a window (headless-gl's use) they are Node's own
   const plain = createContext(4, 4)
   assert.ok(plain.getParameter(plain.BLEND_COLOR) instanceof Float32Array)
   assert.ok(plain.getParameter(plain.MAX_VIEWPORT_DIMS) instanceof Int32Array)
+  assert.ok(plain.getSupportedExtensions() instanceof Array)
 })
 
 test('a canvas passed by the host is gl.canvas', () => {

@@ -202,7 +202,7 @@ class CanvasRenderingContext2D {
   drawImage(source, ...args) {
     this._sync();
     const pixels = sourcePixels(source);
-    if (!pixels) return; // an image that has not loaded draws nothing
+    if (!pixels || !pixels.width || !pixels.height) return; // nothing loaded: draws nothing
     let sx = 0;
     let sy = 0;
     let sw = pixels.width;

@@ -11,6 +11,7 @@ const { PIXELS } = require('./canvas2d.js');
 const { decodeImage } = require('./webgl.js');
 
 const DECODED = Symbol('conformance.decodedImage');
+const noPixels = () => ({ width: 0, height: 0, data: new Uint8Array(0) });
 
 function installImages(window) {
   const proto = window.HTMLImageElement.prototype;
@@ -43,7 +44,13 @@ function installImages(window) {
     get() { return this[DECODED] ? this[DECODED].height : 0; } });
   Object.defineProperty(proto, 'complete', { configurable: true,
     get() { return !this.getAttribute('src') || this[DECODED] !== undefined; } });
-  proto[PIXELS] = function imagePixels() { return this[DECODED] || null; };
+  // An <img> with nothing decoded (no src, loading, broken) and a <video> (jsdom plays none)
+  // are still TexImageSources: texImage2D gets 0x0 pixels from them, as in the page runtime,
+  // never a TypeError (conformance more/quickCheckAPI passes both and expects no exception).
+  proto[PIXELS] = function imagePixels() { return this[DECODED] || noPixels(); };
+  if (typeof window.HTMLVideoElement === 'function') {
+    window.HTMLVideoElement.prototype[PIXELS] = noPixels;
+  }
 
   window.document.addEventListener('DOMContentLoaded', () => {
     for (const img of window.document.querySelectorAll('img[src]')) {
