@@ -166,3 +166,21 @@ def test_lesson_pages_hash_the_same_on_a_local_cluster(
     scene = SceneSpec("page", str(page.resolve()), 16, settings, keys)
     expected = js_capture(page, scenario_for_frame(scene, frames), tmp_path / "js")
     np.testing.assert_array_equal(pixels(cluster / combo / f"frame-{frames:06d}.png"), expected)
+
+
+def test_a_page_session_reports_errors_and_goes_on(tmp_path: Path) -> None:
+    from pywebgl.pages.session import PageSession, PageSessionError
+
+    with pytest.raises(PageSessionError, match="no such file"):
+        PageSession(tmp_path / "missing.html")
+    with PageSession(FIXTURE) as session:
+        assert session.page_errors == []
+        with pytest.raises(PageSessionError, match='unknown action "jump"'):
+            session.run({"do": "jump"})
+        assert session.run({"do": "frames", "count": 2, "dt": 250}) == 1_000_500
+        shot = session.capture()
+        assert shot.shape == (64, 64, 4) and shot.dtype == np.uint8
+        assert shot[0, 0].tolist() == [51, 51, 51, 255]  # the clear colour, rows top-down
+        assert shot[12, 32].tolist() == [51, 51, 51, 255]  # the apex moved right by 0.5
+    with pytest.raises(PageSessionError, match="closed"):
+        session.capture()
