@@ -96,3 +96,10 @@ test('an <img> without pixels and a <video> are TexImageSources of 0x0 pixels', 
   assert.deepEqual(run('pages/empty-sources.html').result,
     { complete: true, pass: 5, fail: 0, skip: 0, error: null });
 });
+
+test("canvas.toDataURL('image/jpeg') is a JPEG of the bitmap on black; other types give PNG",
+  { skip: bridgePackage() ? false : 'needs the pywebgl Node package (node/index.js) to decode' },
+  () => {
+    assert.deepEqual(run('pages/jpeg-data-url.html').result,
+      { complete: true, pass: 3, fail: 0, skip: 0, error: null });
+  });

@@ -7,6 +7,7 @@
 
 const { CanvasRenderingContext2D, ImageData, PIXELS } = require('./canvas2d.js');
 const { createWebGL, resizeWebGL } = require('./webgl.js');
+const { encodeWithPython } = require('../page/gl-adapter.js');
 const { encodePNG } = require('../page/png.js');
 
 const CONTEXT = Symbol('conformance.canvasContext');
@@ -81,9 +82,15 @@ function installCanvas(window, reasons) {
   }
 
   // PNG only (HTML: an unsupported type falls back to PNG).
-  proto.toDataURL = function toDataURL() {
+  // HTML toDataURL(type, quality): PNG unless another supported type (JPEG, by Pillow) is
+  // asked for; an unsupported type gives PNG, which pages detect (premultiplyalpha-test).
+  proto.toDataURL = function toDataURL(type, quality) {
     const { width, height, data } = this[PIXELS]();
     if (!width || !height) return 'data:,';
+    if (String(type).toLowerCase() === 'image/jpeg') {
+      const jpeg = encodeWithPython('image/jpeg', width, height, data, quality);
+      if (jpeg) return `data:image/jpeg;base64,${jpeg.toString('base64')}`;
+    }
     return `data:image/png;base64,${encodePNG(width, height, data).toString('base64')}`;
   };
 

@@ -148,4 +148,17 @@ function decodeWithPython(bytes, url) {
   return { width, height, data };
 }
 
-module.exports = { GLAdapter, PIXELS, REPO_ROOT, decodeWithPython, loadPackage };
+// Encode RGBA pixels (top-down, straight alpha) as `type` (image/jpeg or image/png) with
+// Pillow in a short-lived Python process (python3 -m pywebgl.pages.encode); null if it fails.
+function encodeWithPython(type, width, height, data, quality) {
+  const python = process.env.PYWEBGL_PYTHON || 'python3';
+  const env = { ...process.env, PYTHONPATH: [REPO_ROOT, process.env.PYTHONPATH].filter(Boolean).join(path.delimiter) };
+  const args = ['-m', 'pywebgl.pages.encode', type, String(width), String(height)];
+  if (typeof quality === 'number' && quality >= 0 && quality <= 1) args.push(String(quality));
+  const result = spawnSync(python, args, {
+    input: Buffer.from(data.buffer, data.byteOffset, width * height * 4), env, maxBuffer: 1 << 30,
+  });
+  return result.status === 0 ? result.stdout : null;
+}
+
+module.exports = { GLAdapter, PIXELS, REPO_ROOT, decodeWithPython, encodeWithPython, loadPackage };
