@@ -103,3 +103,8 @@ test("canvas.toDataURL('image/jpeg') is a JPEG of the bitmap on black; other typ
     assert.deepEqual(run('pages/jpeg-data-url.html').result,
       { complete: true, pass: 3, fail: 0, skip: 0, error: null });
   });
+
+test('a dedicated Worker runs its script in a thread; messages and transfers both ways', () => {
+  assert.deepEqual(run('pages/workers.html').result,
+    { complete: true, pass: 4, fail: 0, skip: 0, error: null });
+});

@@ -14,6 +14,7 @@ const { pathToFileURL, fileURLToPath } = require('url');
 const { JSDOM, ResourceLoader, VirtualConsole } = require('jsdom');
 const { installCanvas } = require('./canvas.js');
 const { installImages } = require('./images.js');
+const { installWorkers } = require('./worker.js');
 const { bridgePackage } = require('./webgl.js');
 
 const WEBGL_CLASSES = ['WebGLRenderingContext', 'WebGLBuffer', 'WebGLFramebuffer',
@@ -92,6 +93,7 @@ function installWindow(window, reasons, log) {
   installWebGLClasses(window);
   installCanvas(window, reasons);
   installImages(window);
+  installWorkers(window);
 }
 
 // "file:line" of the first stack frame inside the suite, relative to `root`.
