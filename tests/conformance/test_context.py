@@ -164,25 +164,33 @@ def test_oes_element_index_uint(gl):
 
 
 def test_webgl_specific_stencil_rule(gl):
-    """webgl-specific: front and back stencil masks and references must agree, checked even
-    for a draw of 0 vertices (and with no stencil buffer)."""
-    standard_program(gl)
-    gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer())
-    gl.enableVertexAttribArray(0)  # no pointer: fine for a draw of nothing
-    for setup, want in [
-        (lambda: gl.stencilMask(255), gl.NO_ERROR),
-        (lambda: gl.stencilMaskSeparate(gl.FRONT, 1), gl.INVALID_OPERATION),
-        (lambda: gl.stencilMaskSeparate(gl.BACK, 1), gl.NO_ERROR),
-        (lambda: gl.stencilFunc(gl.ALWAYS, 0, 255), gl.NO_ERROR),
-        (lambda: gl.stencilFuncSeparate(gl.BACK, gl.ALWAYS, 1, 255), gl.INVALID_OPERATION),
-        (lambda: gl.stencilFuncSeparate(gl.FRONT, gl.ALWAYS, 1, 255), gl.NO_ERROR),
-        (lambda: gl.stencilFuncSeparate(gl.BACK, gl.ALWAYS, 1, 1), gl.INVALID_OPERATION),
-        (lambda: gl.stencilFuncSeparate(gl.FRONT, gl.ALWAYS, 1, 1), gl.NO_ERROR),
-    ]:  # fmt: skip
-        setup()
-        check(gl, gl.NO_ERROR)
-        gl.drawArrays(gl.TRIANGLES, 0, 0)
-        check(gl, want)
+    """misc/webgl-specific-stencil-settings: front and back stencil masks and references must
+    agree when the stencil test is on and the framebuffer has a stencil buffer, checked even
+    for a draw of 0 vertices; without the buffer (this default framebuffer) or the test,
+    anything goes."""
+    _, sgl = make_canvas(attrs={"stencil": True})
+    for ctx in (sgl, gl):
+        standard_program(ctx)
+        ctx.bindBuffer(ctx.ARRAY_BUFFER, ctx.createBuffer())
+        ctx.enableVertexAttribArray(0)  # no pointer: fine for a draw of nothing
+    cases = [
+        (lambda c: c.stencilMask(255), False),
+        (lambda c: c.stencilMaskSeparate(c.FRONT, 1), True),
+        (lambda c: c.stencilMaskSeparate(c.BACK, 1), False),
+        (lambda c: c.stencilFunc(c.ALWAYS, 0, 255), False),
+        (lambda c: c.stencilFuncSeparate(c.BACK, c.ALWAYS, 1, 255), True),
+        (lambda c: c.stencilFuncSeparate(c.FRONT, c.ALWAYS, 1, 255), False),
+        (lambda c: c.stencilFuncSeparate(c.BACK, c.ALWAYS, 1, 1), True),
+        (lambda c: c.stencilFuncSeparate(c.FRONT, c.ALWAYS, 1, 1), False),
+    ]
+    for ctx, test_on, has_buffer in ((sgl, True, True), (sgl, False, True), (gl, True, False)):
+        (ctx.enable if test_on else ctx.disable)(ctx.STENCIL_TEST)
+        for setup, mismatched in cases:
+            setup(ctx)
+            check(ctx, ctx.NO_ERROR)
+            ctx.drawArrays(ctx.TRIANGLES, 0, 0)
+            error = mismatched and test_on and has_buffer
+            check(ctx, ctx.INVALID_OPERATION if error else ctx.NO_ERROR)
     for name in ("INFO_LOG_LENGTH", "SHADER_SOURCE_LENGTH", "ACTIVE_UNIFORM_MAX_LENGTH",
                  "ACTIVE_ATTRIBUTE_MAX_LENGTH", "FIXED", "SHADER_COMPILER"):  # fmt: skip
         assert not hasattr(gl, name), name
