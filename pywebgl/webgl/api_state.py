@@ -171,10 +171,11 @@ class StateAPI:
     def depthRange(self: Any, zNear: float, zFar: float) -> None:
         # WebGL 1.0 section 6.12: the arguments as given must satisfy zNear <= zFar (before
         # clamping: depthRange(20, 10) is an error although both clamp to 1)
-        if float(zNear) > float(zFar):
+        n, f = V.to_float(zNear, "zNear"), V.to_float(zFar, "zFar")  # TypeError for non-numbers
+        if n > f:
             self._error(E.INVALID_OPERATION, "depthRange: zNear > zFar")
             return
-        self._fixed.depth_range = (V.clampf(zNear), V.clampf(zFar))
+        self._fixed.depth_range = (V.clampf(n), V.clampf(f))
 
     # -- stencil (ES 2.0.25 section 4.1.4) ----------------------------------------------------
     def _stencil_faces(self: Any, face: int) -> list:
