@@ -86,3 +86,25 @@ test('a pywebgl context in the window: canvas, instanceof, enumerable methods, r
     assert.deepEqual(run('pages/webgl-context.html').result,
       { complete: true, pass: 5, fail: 0, skip: 0, error: null });
   });
+
+test('a child frame gets the page\'s WebGL globals; leaving a document releases its contexts', () => {
+  assert.deepEqual(run('pages/frames.html').result,
+    { complete: true, pass: 4, fail: 0, skip: 0, error: null });
+});
+
+test('an <img> without pixels and a <video> are TexImageSources of 0x0 pixels', () => {
+  assert.deepEqual(run('pages/empty-sources.html').result,
+    { complete: true, pass: 5, fail: 0, skip: 0, error: null });
+});
+
+test("canvas.toDataURL('image/jpeg') is a JPEG of the bitmap on black; other types give PNG",
+  { skip: bridgePackage() ? false : 'needs the pywebgl Node package (node/index.js) to decode' },
+  () => {
+    assert.deepEqual(run('pages/jpeg-data-url.html').result,
+      { complete: true, pass: 3, fail: 0, skip: 0, error: null });
+  });
+
+test('a dedicated Worker runs its script in a thread; messages and transfers both ways', () => {
+  assert.deepEqual(run('pages/workers.html').result,
+    { complete: true, pass: 4, fail: 0, skip: 0, error: null });
+});

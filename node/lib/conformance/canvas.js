@@ -6,7 +6,8 @@
 // to texImage2D / drawImage.
 
 const { CanvasRenderingContext2D, ImageData, PIXELS } = require('./canvas2d.js');
-const { createWebGL } = require('./webgl.js');
+const { createWebGL, resizeWebGL } = require('./webgl.js');
+const { encodeWithPython } = require('../page/gl-adapter.js');
 const { encodePNG } = require('../page/png.js');
 
 const CONTEXT = Symbol('conformance.canvasContext');
@@ -24,7 +25,23 @@ function installCanvas(window, reasons) {
     if (kind === '2d') context = new CanvasRenderingContext2D(this);
     else if (kind === 'webgl') context = createWebGL(this, attrs, reasons);
     if (context) this[CONTEXT] = { kind, context };
+    if (context && kind === 'webgl') webglContexts.push(context);
     return context;
+  };
+
+  // A window that goes away (an <iframe> navigated or removed) releases its WebGL contexts,
+  // as a browser frees a discarded document's (conformance context-release-upon-reload).
+  const webglContexts = [];
+  const close = window.close;
+  window.close = function closeWindow(...args) {
+    for (const gl of webglContexts.splice(0)) {
+      try {
+        if (typeof gl.destroy === 'function') gl.destroy();
+      } catch (ignored) {
+        // already lost or destroyed
+      }
+    }
+    return close.apply(this, args);
   };
 
   for (const name of ['width', 'height']) {
@@ -38,11 +55,11 @@ function installCanvas(window, reasons) {
         const current = this[CONTEXT];
         if (!current) return;
         if (current.kind === '2d') current.context._reset();
-        else if (typeof current.context.resize === 'function') {
+        else {
           // A size the bridge refuses (0x0) must not make the attribute setter throw (HTML
           // setters do not): the drawing buffer keeps its size and the page's result says why.
           try {
-            current.context.resize(this.width, this.height);
+            resizeWebGL(current.context, this.width, this.height);
           } catch (error) {
             reasons.push(`canvas resize to ${this.width}x${this.height} failed: ${error.message}`);
           }
@@ -65,9 +82,15 @@ function installCanvas(window, reasons) {
   }
 
   // PNG only (HTML: an unsupported type falls back to PNG).
-  proto.toDataURL = function toDataURL() {
+  // HTML toDataURL(type, quality): PNG unless another supported type (JPEG, by Pillow) is
+  // asked for; an unsupported type gives PNG, which pages detect (premultiplyalpha-test).
+  proto.toDataURL = function toDataURL(type, quality) {
     const { width, height, data } = this[PIXELS]();
     if (!width || !height) return 'data:,';
+    if (String(type).toLowerCase() === 'image/jpeg') {
+      const jpeg = encodeWithPython('image/jpeg', width, height, data, quality);
+      if (jpeg) return `data:image/jpeg;base64,${jpeg.toString('base64')}`;
+    }
     return `data:image/png;base64,${encodePNG(width, height, data).toString('base64')}`;
   };
 

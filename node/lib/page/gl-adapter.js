@@ -17,6 +17,11 @@ const PIXELS = Symbol.for('pywebgl.pixels');
 
 let packageModule; // undefined: not loaded yet; null: not available
 
+// A canvas 0 pixels wide or high still has a drawing buffer, 1 pixel in that dimension, as
+// browsers make it (WebGL 1.0 section 2.2 lets the buffer differ from the requested size;
+// conformance context/zero-sized-canvas.html expects 1).
+const bufferSize = (n) => Math.max(1, Number(n) >>> 0);
+
 function loadPackage() {
   if (packageModule === undefined) {
     try {
@@ -43,7 +48,7 @@ class GLAdapter {
       this.report('getContext: the pywebgl Node package (node/index.js) is not available');
       return null;
     }
-    const gl = createContext(width, height, attributes, { canvas });
+    const gl = createContext(bufferSize(width), bufferSize(height), attributes, { canvas });
     if (!gl) return null; // createContext said why on stderr
     if (gl.canvas !== canvas) {
       Object.defineProperty(gl, 'canvas', { value: canvas, configurable: true, enumerable: true });
@@ -52,11 +57,12 @@ class GLAdapter {
   }
 
   resize(gl, width, height) {
+    const [w, h] = [bufferSize(width), bufferSize(height)];
     if (typeof gl.resize === 'function') {
-      gl.resize(width, height);
+      gl.resize(w, h);
     } else {
       const ext = gl.getExtension('STACKGL_resize_drawingbuffer');
-      if (ext) ext.resize(width, height);
+      if (ext) ext.resize(w, h);
     }
   }
 
@@ -142,4 +148,17 @@ function decodeWithPython(bytes, url) {
   return { width, height, data };
 }
 
-module.exports = { GLAdapter, PIXELS, REPO_ROOT, decodeWithPython, loadPackage };
+// Encode RGBA pixels (top-down, straight alpha) as `type` (image/jpeg or image/png) with
+// Pillow in a short-lived Python process (python3 -m pywebgl.pages.encode); null if it fails.
+function encodeWithPython(type, width, height, data, quality) {
+  const python = process.env.PYWEBGL_PYTHON || 'python3';
+  const env = { ...process.env, PYTHONPATH: [REPO_ROOT, process.env.PYTHONPATH].filter(Boolean).join(path.delimiter) };
+  const args = ['-m', 'pywebgl.pages.encode', type, String(width), String(height)];
+  if (typeof quality === 'number' && quality >= 0 && quality <= 1) args.push(String(quality));
+  const result = spawnSync(python, args, {
+    input: Buffer.from(data.buffer, data.byteOffset, width * height * 4), env, maxBuffer: 1 << 30,
+  });
+  return result.status === 0 ? result.stdout : null;
+}
+
+module.exports = { GLAdapter, PIXELS, REPO_ROOT, decodeWithPython, encodeWithPython, loadPackage };
