@@ -144,6 +144,8 @@ class AttributeSource:
     normalized: bool = False
     stride: int = 0  # 0 means tightly packed
     offset: int = 0
+    # ANGLE_instanced_arrays: 0 reads element = vertex; d > 0 reads element floor(instance / d)
+    divisor: int = 0
 
 
 @dataclass
@@ -159,6 +161,9 @@ class DrawCall:
     state: FixedFunctionState = field(default_factory=FixedFunctionState)
     target: RenderTarget | None = None
     draw_id: int = 0  # increases per draw in a context; tracers use it
+    # ANGLE_instanced_arrays: the draw repeated for instances 0 .. instance_count-1, instance
+    # major (every primitive of instance 0, then of instance 1, ...); 1 for plain draws
+    instance_count: int = 1
     # called with the ShaderTimeout when this draw's shading ran past the draw time budget
     # (pywebgl/glsl/watchdog.py); the WebGL context loses itself.  None: the renderer raises.
     on_timeout: Callable[[Exception], None] | None = None

@@ -226,7 +226,7 @@ class InsightRenderer:
             data = None if a.data is None else self._copies.get(a.data)
             attrs[loc] = AttributeSource(
                 a.enabled, np.array(a.constant, copy=True), data, a.size, a.type, a.normalized,
-                a.stride, a.offset,
+                a.stride, a.offset, a.divisor,
             )  # fmt: skip
         textures: dict[str, list[TextureSnapshot]] = {}
         for name, snaps in call.textures.items():
@@ -243,6 +243,7 @@ class InsightRenderer:
             state=copy.deepcopy(call.state),
             target=call.target,
             draw_id=call.draw_id,
+            instance_count=call.instance_count,
         )
 
     def _copy_texture(self, snap: TextureSnapshot) -> TextureSnapshot:

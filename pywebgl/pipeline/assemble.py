@@ -42,9 +42,22 @@ def _pattern(mode: int, p: int) -> np.ndarray:
     return pat
 
 
-def assemble(mode: int, elements: np.ndarray, draw_id: int = 0) -> PrimitiveBatch:
-    """Group the draw's vertex rows ``elements`` into primitives of ``mode``."""
+def assemble(
+    mode: int, elements: np.ndarray, draw_id: int = 0, instances: int = 1
+) -> PrimitiveBatch:
+    """Group the draw's vertex rows ``elements`` into primitives of ``mode``.
+
+    With ``instances`` > 1, ``elements`` holds one equal run of rows per instance; each run
+    is assembled on its own (a strip or loop never joins two instances) and the primitives
+    are numbered instance major, the order in which GL draws them."""
     e = np.asarray(elements, dtype=np.int64)
+    if instances > 1:
+        runs = e.reshape(instances, -1)
+        one = assemble(mode, np.arange(runs.shape[1], dtype=np.int64))  # element positions
+        k = one.verts.shape[1]
+        verts = np.ascontiguousarray(runs[:, one.verts].reshape(-1, k))
+        prim = np.arange(verts.shape[0], dtype=np.int64)
+        return PrimitiveBatch(one.kind, verts, prim, draw_id)
     n = int(e.shape[0])
     if mode == gl.POINTS:
         kind, verts = KIND_POINT, e.reshape(n, 1)

@@ -40,8 +40,9 @@ class VertexBatch:
     position: np.ndarray  # (n, 4) float64 clip coordinates
     varyings: np.ndarray  # (n, V) float32 packed block
     point_size: np.ndarray | None  # (n,) float32 when the shader writes gl_PointSize
-    elements: np.ndarray  # (count,) int64 rows
+    elements: np.ndarray  # (count,) int64 rows; (instances * count,) instance major
     draw_id: int = 0
+    instances: int = 1  # ANGLE_instanced_arrays: elements holds one run of rows per instance
 
 
 @dataclass

@@ -116,6 +116,7 @@ def _append_vertices(vb: VertexBatch, pos: np.ndarray, vary: np.ndarray) -> tupl
             psize,
             vb.elements,
             vb.draw_id,
+            vb.instances,
         ),
         base,
     )

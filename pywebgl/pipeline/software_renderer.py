@@ -273,7 +273,7 @@ class SoftwareRenderer:
 
     def _draw(self, call: DrawCall) -> None:
         target = call.target
-        if target is None or call.count <= 0:
+        if target is None or call.count <= 0 or call.instance_count <= 0:
             return
         if self._pending is not None and not self._pending.holds(target):
             self._flush()  # before vertex shading: it may sample the pending target's texture
@@ -290,7 +290,7 @@ class SoftwareRenderer:
         if trace:
             trace("vertices", call.draw_id, vb)
         # 3. primitive assembly
-        prims = assemble(call.mode, vb.elements, call.draw_id)
+        prims = assemble(call.mode, vb.elements, call.draw_id, vb.instances)
         if trace:
             trace("primitives", call.draw_id, prims)
         if prims.verts.shape[0] == 0:

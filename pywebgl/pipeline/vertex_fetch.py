@@ -90,6 +90,22 @@ def fetch_attribute(
     return out
 
 
+def fetch_instanced(
+    source: AttributeSource, vertex_ids: np.ndarray | None, first: int, n: int, instances: int
+) -> np.ndarray:
+    """Float32 (instances * n, 4) values of one attribute for every (instance, vertex) lane,
+    instance major (ANGLE_instanced_arrays): a per-vertex array repeats its n values for each
+    instance; an array of divisor d gives all lanes of instance i its element i // d (the
+    elements are fetched once each and spread over the lanes)."""
+    d = int(source.divisor) if source.enabled and source.data is not None else 0
+    if d == 0:
+        per_vertex = fetch_attribute(source, vertex_ids, first, n)
+        return per_vertex if instances == 1 else np.tile(per_vertex, (instances, 1))
+    elements = fetch_attribute(source, None, 0, (instances - 1) // d + 1)
+    per_instance = elements.take(np.arange(instances, dtype=np.int64) // d, axis=0)
+    return np.repeat(per_instance, n, axis=0)
+
+
 def fetch_attributes(
     attributes: dict[int, AttributeSource],
     vertex_ids: np.ndarray | None,
@@ -98,3 +114,11 @@ def fetch_attributes(
 ) -> dict[int, np.ndarray]:
     """All attribute locations of a draw -> float32 (n, 4)."""
     return {loc: fetch_attribute(src, vertex_ids, first, n) for loc, src in attributes.items()}
+
+
+def instanced_draw(attributes: dict[int, AttributeSource], instances: int) -> bool:
+    """Whether a draw needs the instanced fetch: more than one instance, or an array with a
+    divisor (which a plain draw reads at element 0 for every vertex)."""
+    return instances != 1 or any(
+        src.enabled and src.data is not None and src.divisor for src in attributes.values()
+    )

@@ -7,15 +7,35 @@ import numpy as np
 from pywebgl.glsl import watchdog
 from pywebgl.glsl.interface import Sampler
 from pywebgl.pipeline.batches import VertexBatch
-from pywebgl.pipeline.vertex_fetch import fetch_attributes, unique_vertices
+from pywebgl.pipeline.vertex_fetch import (
+    fetch_attributes,
+    fetch_instanced,
+    instanced_draw,
+    unique_vertices,
+)
 from pywebgl.renderer import DrawCall
 
 
 def shade_vertices(call: DrawCall, samplers: dict[str, list[Sampler]]) -> VertexBatch:
-    """Fetch and shade the vertices ``call`` uses; each vertex once even when indexed often."""
+    """Fetch and shade the vertices ``call`` uses; each vertex once even when indexed often.
+
+    An instanced draw (``DrawCall.instance_count``) shades every (instance, vertex) pair in
+    the same single call, instance major; ``VertexBatch.instances`` tells assembly to build
+    each instance's primitives from its own rows."""
     vertex_ids, elements = unique_vertices(call.count, call.first, call.indices)
     n = call.count if vertex_ids is None else int(vertex_ids.shape[0])
-    attrs = fetch_attributes(call.attributes, vertex_ids, call.first, n)
+    instances = max(int(call.instance_count), 1)
+    if instanced_draw(call.attributes, instances):
+        attrs = {
+            loc: fetch_instanced(src, vertex_ids, call.first, n, instances)
+            for loc, src in call.attributes.items()
+        }
+        if instances > 1:
+            offsets = np.arange(instances, dtype=np.int64)[:, None] * n
+            elements = (elements[None, :] + offsets).reshape(-1)
+            n *= instances
+    else:
+        attrs = fetch_attributes(call.attributes, vertex_ids, call.first, n)
     exe = call.executable
     with watchdog.shading():  # charged to the draw's time budget (pywebgl/glsl/watchdog.py)
         out = exe.run_vertex(attrs, call.uniforms, samplers, n)
@@ -25,4 +45,4 @@ def shade_vertices(call: DrawCall, samplers: dict[str, list[Sampler]]) -> Vertex
     point_size = None
     if out.point_size is not None:
         point_size = np.broadcast_to(np.asarray(out.point_size, dtype=np.float32), (n,))
-    return VertexBatch(position, varyings, point_size, elements, call.draw_id)
+    return VertexBatch(position, varyings, point_size, elements, call.draw_id, instances)

@@ -175,7 +175,7 @@ class BufferAPI:
         cur = np.array([0.0, 0.0, 0.0, 1.0], dtype=np.float32)
         with np.errstate(over="ignore"):  # doubles beyond float32 become +-inf, as in JS
             cur[: len(values)] = values
-        self._vertex_array.attribs[i].current = cur
+        self._generic_attribs.values[i] = cur
 
     def _attrib_vector(self: Any, index: Any, values: Any, n: int, fn: str) -> None:
         arr = V.float_sequence(values, fn)
@@ -229,7 +229,11 @@ class BufferAPI:
         if p == E.VERTEX_ATTRIB_ARRAY_NORMALIZED:
             return a.normalized
         if p == E.CURRENT_VERTEX_ATTRIB:
-            return a.current.copy()
+            return self._generic_attribs.values[i].copy()
+        if p == E.VERTEX_ATTRIB_ARRAY_DIVISOR_ANGLE and self._extension_enabled(
+            "ANGLE_instanced_arrays"
+        ):
+            return a.divisor
         self._error(E.INVALID_ENUM, "getVertexAttrib: pname")
         return None
 

@@ -9,6 +9,7 @@ nothing.
 from __future__ import annotations
 
 import copy
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -84,68 +85,102 @@ class DrawAPI:
         self._mark_default_dirty(target)
 
     # -- draws ----------------------------------------------------------------------------
+    # Each draw is validated into a _DrawPlan first and executed after: the multi-draw
+    # extension validates all of its draws before it executes any (WEBGL_multi_draw).
     def drawArrays(self: Any, mode: int, first: int, count: int) -> None:
-        md, fi, n = V.to_int(mode), V.to_int(first), V.to_int(count)
-        if md not in V.DRAW_MODES:
-            self._error(E.INVALID_ENUM, "drawArrays: mode")
-            return
-        if fi < 0 or n < 0:
-            self._error(E.INVALID_VALUE, "drawArrays: negative first/count")
-            return
-        prepared = self._prepare_draw("drawArrays", n)
-        if prepared is None:
-            return
-        if n and not self._check_attrib_ranges(prepared, fi + n - 1, "drawArrays"):
-            return
-        if n == 0:
-            return
-        if n > limits.MAX_DRAW_COUNT:  # after every spec check (see limits.py)
-            self._error(E.OUT_OF_MEMORY, "drawArrays: count too large")
-            return
-        self._submit_draw(prepared, md, n, first=fi, indices=None)
+        self._run_plan(self._plan_arrays("drawArrays", mode, first, count, 1))
 
     def drawElements(self: Any, mode: int, count: int, type: int, offset: int) -> None:  # noqa: A002
-        md, n, ty = V.to_int(mode), V.to_int(count), V.to_int(type)
-        off = V.to_intptr(offset)
+        self._run_plan(self._plan_elements("drawElements", mode, count, type, offset, 1))
+
+    def _run_plan(self: Any, plan: _DrawPlan | bool | None) -> None:
+        if isinstance(plan, _DrawPlan):
+            self._submit_draw(plan.prepared, plan.mode, plan.count, first=plan.first,
+                              indices=plan.indices, instances=plan.instances)
+
+    def _plan_arrays(
+        self: Any, fn: str, mode: int, first: int, count: int, primcount: int,
+        *, instanced: bool = False,
+    ) -> _DrawPlan | bool | None:  # fmt: skip
+        """Validate a drawArrays(Instanced): a plan to execute, True for a valid draw of
+        nothing, None after recording an error."""
+        md, fi, n, inst = V.to_int(mode), V.to_int(first), V.to_int(count), V.to_int(primcount)
         if md not in V.DRAW_MODES:
-            self._error(E.INVALID_ENUM, "drawElements: mode")
-            return
-        if n < 0:
-            self._error(E.INVALID_VALUE, "drawElements: negative count")
-            return
+            self._error(E.INVALID_ENUM, f"{fn}: mode")
+            return None
+        if fi < 0 or n < 0 or inst < 0:
+            self._error(E.INVALID_VALUE, f"{fn}: negative first/count/primcount")
+            return None
+        drawn = n if inst else 0  # primcount 0 draws nothing: no range checks
+        prepared = self._prepare_draw(fn, drawn)
+        if prepared is None or (instanced and not self._zero_divisor_active(prepared, fn)):
+            return None
+        if drawn and not self._check_attrib_ranges(prepared, fi + n - 1, fn, inst):
+            return None
+        if drawn == 0:
+            return True
+        if n * inst > limits.MAX_DRAW_COUNT:  # after every spec check (see limits.py)
+            self._error(E.OUT_OF_MEMORY, f"{fn}: count too large")
+            return None
+        return _DrawPlan(prepared, md, n, fi, None, inst)
+
+    def _plan_elements(
+        self: Any, fn: str, mode: int, count: int, type: int, offset: int,  # noqa: A002
+        primcount: int, *, instanced: bool = False,
+    ) -> _DrawPlan | bool | None:  # fmt: skip
+        """Validate a drawElements(Instanced), as ``_plan_arrays``."""
+        md, n, ty = V.to_int(mode), V.to_int(count), V.to_int(type)
+        off, inst = V.to_intptr(offset), V.to_int(primcount)
+        if md not in V.DRAW_MODES:
+            self._error(E.INVALID_ENUM, f"{fn}: mode")
+            return None
+        if n < 0 or inst < 0:
+            self._error(E.INVALID_VALUE, f"{fn}: negative count/primcount")
+            return None
         dtype = _INDEX_TYPES.get(ty)
         if ty == E.UNSIGNED_INT and self._extension_enabled("OES_element_index_uint"):
             dtype = np.dtype("<u4")
         if dtype is None:
-            self._error(E.INVALID_ENUM, "drawElements: type")
-            return
+            self._error(E.INVALID_ENUM, f"{fn}: type")
+            return None
         if off < 0:
-            self._error(E.INVALID_VALUE, "drawElements: negative offset")
-            return
+            self._error(E.INVALID_VALUE, f"{fn}: negative offset")
+            return None
         if off % dtype.itemsize:  # WebGL 1.0 section 6.4
-            self._error(E.INVALID_OPERATION, "drawElements: offset not a multiple of the type")
-            return
+            self._error(E.INVALID_OPERATION, f"{fn}: offset not a multiple of the type")
+            return None
         ebuf = self._vertex_array.element_array_buffer
         if ebuf is None:
-            self._error(E.INVALID_OPERATION, "drawElements: no ELEMENT_ARRAY_BUFFER bound")
-            return
+            self._error(E.INVALID_OPERATION, f"{fn}: no ELEMENT_ARRAY_BUFFER bound")
+            return None
+        drawn = n if inst else 0  # primcount 0 draws nothing: no range checks
         # WebGL 1.0 section 6.6; a draw of 0 indices reads nothing, so any offset is fine
-        if n and off + n * dtype.itemsize > ebuf._data.size:
-            self._error(E.INVALID_OPERATION, "drawElements: indices outside the buffer")
-            return
-        prepared = self._prepare_draw("drawElements", n)
-        if prepared is None:
-            return
-        if n == 0:
-            return
+        if drawn and off + n * dtype.itemsize > ebuf._data.size:
+            self._error(E.INVALID_OPERATION, f"{fn}: indices outside the buffer")
+            return None
+        prepared = self._prepare_draw(fn, drawn)
+        if prepared is None or (instanced and not self._zero_divisor_active(prepared, fn)):
+            return None
+        if drawn == 0:
+            return True
         indices = np.frombuffer(ebuf._data, dtype=dtype, count=n, offset=off).astype(np.int64)
         highest = int(indices.max())
-        if not self._check_attrib_ranges(prepared, highest, "drawElements"):
-            return
-        if max(n, highest + 1) > limits.MAX_DRAW_COUNT:  # after every spec check (limits.py)
-            self._error(E.OUT_OF_MEMORY, "drawElements: too many indices or vertices")
-            return
-        self._submit_draw(prepared, md, n, first=0, indices=indices)
+        if not self._check_attrib_ranges(prepared, highest, fn, inst):
+            return None
+        if max(n, highest + 1) * inst > limits.MAX_DRAW_COUNT:  # after every spec check
+            self._error(E.OUT_OF_MEMORY, f"{fn}: too many indices or vertices")
+            return None
+        return _DrawPlan(prepared, md, n, 0, indices, inst)
+
+    def _zero_divisor_active(self: Any, prepared: tuple, fn: str) -> bool:
+        """ANGLE_instanced_arrays: an instanced draw needs an attribute the program reads with
+        divisor 0 (INVALID_OPERATION otherwise).  As ANGLE (Chromium) checks it, the
+        attribute's array need not be enabled."""
+        attribs = self._vertex_array.attribs
+        if any(attribs[loc].divisor == 0 for loc in self._active_locations(prepared[0])):
+            return True
+        self._error(E.INVALID_OPERATION, f"{fn}: no active attribute has divisor 0")
+        return False
 
     def _prepare_draw(self: Any, fn: str, count: int) -> tuple | None:
         """Validation shared by both draws (everything but the vertex range)."""
@@ -191,15 +226,20 @@ class DrawAPI:
             locs.extend(range(a.location, a.location + max(a.locations_used, 1)))
         return [loc for loc in locs if 0 <= loc < limits.MAX_VERTEX_ATTRIBS]
 
-    def _check_attrib_ranges(self: Any, prepared: tuple, last_vertex: int, fn: str) -> bool:
-        """Every enabled attribute the program reads must hold ``last_vertex`` (WebGL 6.6)."""
+    def _check_attrib_ranges(
+        self: Any, prepared: tuple, last_vertex: int, fn: str, instances: int = 1
+    ) -> bool:
+        """Every enabled attribute the program reads must hold the last element the draw
+        fetches (WebGL 1.0 section 6.6): ``last_vertex``, or for an instanced attribute of
+        divisor d element (instances - 1) // d (ANGLE_instanced_arrays)."""
         for loc in self._active_locations(prepared[0]):
             a = self._vertex_array.attribs[loc]
             if not a.enabled:
                 continue
             tsize = V.ATTRIB_TYPES[a.type]
             stride = a.stride or a.size * tsize
-            need = a.offset + last_vertex * stride + a.size * tsize
+            last = last_vertex if a.divisor == 0 else (instances - 1) // a.divisor
+            need = a.offset + last * stride + a.size * tsize
             if need > a.buffer._data.size:
                 self._error(E.INVALID_OPERATION, f"{fn}: attribute {loc} reads past its buffer")
                 return False
@@ -234,19 +274,20 @@ class DrawAPI:
 
     def _submit_draw(
         self: Any, prepared: tuple, mode: int, count: int, *, first: int,
-        indices: np.ndarray | None,
+        indices: np.ndarray | None, instances: int = 1,
     ) -> None:  # fmt: skip
         link, values, target, textures = prepared
         attributes: dict[int, AttributeSource] = {}
+        current = self._generic_attribs.values
         for loc in self._active_locations(link):
             a = self._vertex_array.attribs[loc]
             if a.enabled:
                 attributes[loc] = AttributeSource(
-                    True, a.current.copy(), a.buffer._data, a.size, a.type, a.normalized,
-                    a.stride, a.offset,
+                    True, current[loc].copy(), a.buffer._data, a.size, a.type, a.normalized,
+                    a.stride, a.offset, a.divisor,
                 )  # fmt: skip
             else:
-                attributes[loc] = AttributeSource(False, a.current.copy())
+                attributes[loc] = AttributeSource(False, current[loc].copy())
         self._draw_counter += 1
         call = DrawCall(
             executable=link.executable,
@@ -260,6 +301,7 @@ class DrawAPI:
             state=snapshot_fixed(self._fixed),
             target=target,
             draw_id=self._draw_counter,
+            instance_count=instances,
             on_timeout=timeout_handler(self, getattr(self._program.current, "_id", 0),
                                        self._draw_counter),
         )
@@ -345,6 +387,18 @@ class DrawAPI:
             if flat is None:
                 pixels_arr[...] = work.reshape(pixels_arr.shape)
         return pixels
+
+
+@dataclass
+class _DrawPlan:
+    """A validated draw, ready to hand to the renderer."""
+
+    prepared: tuple  # _prepare_draw's (link, uniform values, target, textures)
+    mode: int
+    count: int
+    first: int
+    indices: np.ndarray | None
+    instances: int
 
 
 def _clamp_ref(ref: int) -> int:

@@ -60,6 +60,7 @@ from pywebgl.webgl.state import (
     ClearValues,
     ContextAttributes,
     FramebufferBindings,
+    GenericAttribs,
     Hints,
     MultisampleState,
     PixelStore,
@@ -133,7 +134,10 @@ class WebGLRenderingContext(
         self._storage = StorageBudget()  # limits.MAX_RESOURCE_BYTES (memory.py)
         # -- state grouped by spec area --
         self._buffers = BufferBindings()
-        self._vertex_array = VertexArrayState()
+        self._default_vertex_array = VertexArrayState()
+        self._vertex_array = self._default_vertex_array  # the bound VAO's (default: its own)
+        self._vertex_array_binding: Any = None  # WebGLVertexArrayObjectOES or None (default)
+        self._generic_attribs = GenericAttribs()
         self._textures = TextureUnits()
         self._pixel_store = PixelStore()
         self._framebuffers = FramebufferBindings()

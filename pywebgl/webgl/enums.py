@@ -375,8 +375,14 @@ BROWSER_DEFAULT_WEBGL = 0x9244
 
 # Extension constants (not on the context; exposed by the extension objects).
 FRAGMENT_SHADER_DERIVATIVE_HINT_OES = 0x8B8B
+VERTEX_ATTRIB_ARRAY_DIVISOR_ANGLE = 0x88FE
+VERTEX_ARRAY_BINDING_OES = 0x85B5
 
-_EXTENSION_NAMES = frozenset({"FRAGMENT_SHADER_DERIVATIVE_HINT_OES"})
+_EXTENSION_NAMES = frozenset({
+    "FRAGMENT_SHADER_DERIVATIVE_HINT_OES",
+    "VERTEX_ATTRIB_ARRAY_DIVISOR_ANGLE",
+    "VERTEX_ARRAY_BINDING_OES",
+})
 
 #: name -> value for every IDL constant (extension constants excluded).
 CONSTANTS: dict[str, int] = {

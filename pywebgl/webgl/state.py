@@ -84,19 +84,35 @@ class VertexAttrib:
     normalized: bool = False
     stride: int = 0  # as specified (0 = tightly packed)
     offset: int = 0
-    current: np.ndarray = field(
-        default_factory=lambda: np.array([0.0, 0.0, 0.0, 1.0], dtype=np.float32)
-    )
+    divisor: int = 0  # ANGLE_instanced_arrays: 0 = per vertex, d = element floor(instance / d)
 
 
 @dataclass
 class VertexArrayState:
-    """The (single, WebGL 1.0) vertex array: attribute arrays plus the element buffer."""
+    """One vertex array object's state: attribute arrays plus the element buffer.
+
+    The context's default vertex array is one of these; OES_vertex_array_object's objects each
+    own another, and ``ctx._vertex_array`` is whichever is bound.  The current generic
+    attribute values are not part of it (``GenericAttribs``; OES_vertex_array_object spec,
+    "New State")."""
 
     attribs: list[VertexAttrib] = field(
         default_factory=lambda: [VertexAttrib() for _ in range(limits.MAX_VERTEX_ATTRIBS)]
     )
     element_array_buffer: WebGLBuffer | None = None
+
+
+@dataclass
+class GenericAttribs:
+    """The current generic vertex attribute values (ES 2.0.25 table 6.2, CURRENT_VERTEX_ATTRIB):
+    context state shared by every vertex array object."""
+
+    values: list[np.ndarray] = field(
+        default_factory=lambda: [
+            np.array([0.0, 0.0, 0.0, 1.0], dtype=np.float32)
+            for _ in range(limits.MAX_VERTEX_ATTRIBS)
+        ]
+    )
 
 
 @dataclass

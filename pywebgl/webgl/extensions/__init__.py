@@ -56,6 +56,7 @@ class ExtensionObject:
 
 # getSupportedExtensions() order.  Chromium sorts its list alphabetically; so do we.
 _MODULES: tuple[str, ...] = (
+    "angle_instanced_arrays",
     "oes_element_index_uint",
     "oes_standard_derivatives",
     "webgl_lose_context",

@@ -1,0 +1,99 @@
+"""Real contexts for the vertex-array extension tests: the GLSL compiler and the software
+renderer (compiled kernels or the NumPy path), a program that places a unit quad per
+instance, and readPixels helpers."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from pywebgl import Canvas
+from pywebgl.pipeline import compiled as compiled_kernels
+from pywebgl.pipeline.software_renderer import SoftwareRenderer
+
+# Which renderer paths exist here: the Numba kernels only when Numba is installed.
+PATHS = [False, True] if compiled_kernels.available() else [False]
+
+# aPosition per vertex, aOffset and aColor per instance (the conformance page's program).
+OFFSET_VS = """
+attribute vec4 aPosition;
+attribute vec2 aOffset;
+attribute vec4 aColor;
+varying vec4 vColor;
+void main() {
+  vColor = aColor;
+  gl_Position = aPosition + vec4(aOffset, 0.0, 0.0);
+}
+"""
+COLOR_FS = """
+precision mediump float;
+varying vec4 vColor;
+void main() { gl_FragColor = vColor; }
+"""
+
+POSITION, OFFSET, COLOR = 0, 1, 2
+
+
+def context(width: int = 32, height: int = 32, *, compiled: bool = False, **attrs):
+    """A WebGL context on its own canvas drawing with the software renderer."""
+    canvas = Canvas(width, height)
+    attributes = {"antialias": False, "preserveDrawingBuffer": True, **attrs}
+    renderer = SoftwareRenderer(defer=True, compiled=compiled)
+    return canvas.getContext("webgl", attributes, renderer=renderer)
+
+
+def program(gl, vs: str = OFFSET_VS, fs: str = COLOR_FS, locations=None):
+    """Compile, bind attribute locations, link and use; asserts the link succeeded."""
+    prog = gl.createProgram()
+    for kind, src in ((gl.VERTEX_SHADER, vs), (gl.FRAGMENT_SHADER, fs)):
+        sh = gl.createShader(kind)
+        gl.shaderSource(sh, src)
+        gl.compileShader(sh)
+        assert gl.getShaderParameter(sh, gl.COMPILE_STATUS), gl.getShaderInfoLog(sh)
+        gl.attachShader(prog, sh)
+    names = {"aPosition": POSITION, "aOffset": OFFSET, "aColor": COLOR}
+    for name, loc in (locations or names).items():
+        gl.bindAttribLocation(prog, loc, name)
+    gl.linkProgram(prog)
+    assert gl.getProgramParameter(prog, gl.LINK_STATUS), gl.getProgramInfoLog(prog)
+    gl.useProgram(prog)
+    return prog
+
+
+def array(gl, loc: int, values, size: int, target=None):
+    """A new ARRAY_BUFFER holding float32 ``values``, pointed to by attribute ``loc``."""
+    buf = gl.createBuffer()
+    gl.bindBuffer(gl.ARRAY_BUFFER, buf)
+    gl.bufferData(gl.ARRAY_BUFFER, np.asarray(values, np.float32), gl.STATIC_DRAW)
+    gl.enableVertexAttribArray(loc)
+    gl.vertexAttribPointer(loc, size, gl.FLOAT, False, 0, 0)
+    return buf
+
+
+def elements(gl, indices, dtype=np.uint16):
+    buf = gl.createBuffer()
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, buf)
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, np.asarray(indices, dtype), gl.STATIC_DRAW)
+    return buf
+
+
+# A quad covering [-1, 0] x [-1, 0] (the lower-left quarter of clip space) as two triangles.
+QUARTER_QUAD = [-1, -1, 0, -1, -1, 0, -1, 0, 0, -1, 0, 0]
+# Offsets moving it to each quarter, and one colour per quarter.
+QUARTER_OFFSETS = [0, 1, 1, 1, 0, 0, 1, 0]  # upper left, upper right, lower left, lower right
+QUARTER_COLORS = [1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 1, 1, 0, 1]
+
+
+def quarters(gl) -> list[list[int]]:
+    """The RGBA colour at the centre of each quarter: upper left, upper right, lower left,
+    lower right."""
+    w, h = gl.drawingBufferWidth, gl.drawingBufferHeight
+    pixels = gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE)
+    spots = [(w // 4, 3 * h // 4), (3 * w // 4, 3 * h // 4), (w // 4, h // 4), (3 * w // 4, h // 4)]
+    return [pixels[y, x].tolist() for x, y in spots]
+
+
+def errors(gl) -> list[int]:
+    out = []
+    while (e := gl.getError()) != gl.NO_ERROR:
+        out.append(e)
+    return out
