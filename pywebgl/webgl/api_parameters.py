@@ -145,6 +145,8 @@ class ParameterAPI:
             and self._extension_enabled("OES_standard_derivatives")
         ):
             return self._hints.fragment_shader_derivative
+        if p == E.VERTEX_ARRAY_BINDING_OES and self._extension_enabled("OES_vertex_array_object"):
+            return self._vertex_array_binding
         getter = PARAMETERS.get(p)
         if getter is None:
             self._error(E.INVALID_ENUM, f"getParameter: unknown pname {E.enum_name(p)}")

@@ -45,6 +45,7 @@ from pywebgl.webgl.context_factory import register_context_factory
 from pywebgl.webgl.enums import WebGLConstants
 from pywebgl.webgl.errors import ErrorFlags, WebGLDebugError
 from pywebgl.webgl.extensions import extension_names, lookup
+from pywebgl.webgl.extensions.oes_vertex_array_object import buffer_referenced
 from pywebgl.webgl.memory import StorageBudget
 from pywebgl.webgl.objects import (
     WebGLBuffer,
@@ -392,7 +393,12 @@ class WebGLRenderingContext(
         for attrib in va.attribs:
             if attrib.buffer is buffer:
                 attrib.buffer = None
-        self._storage.release_deleted(buffer)
+        # only the bound vertex array lets go of it: other vertex arrays
+        # (OES_vertex_array_object) keep drawing from it, so its data stays while one refers to it
+        if not self._extension_enabled("OES_vertex_array_object") or not buffer_referenced(
+            self, buffer
+        ):
+            self._storage.release_deleted(buffer)
 
     def deleteTexture(self, texture: WebGLTexture | None) -> None:
         if not self._owned_for_delete(texture, WebGLTexture, "texture"):

@@ -110,6 +110,18 @@ class WebGLRenderbuffer(WebGLObject):
         self._stencil: np.ndarray | None = None  # uint8 (h, w)
 
 
+class WebGLVertexArrayObjectOES(WebGLObject):
+    """OES_vertex_array_object's object: it owns one ``state.VertexArrayState`` (attribute
+    arrays, divisors and the ELEMENT_ARRAY_BUFFER binding), swapped in while it is bound."""
+
+    _kind = "WebGLVertexArrayObjectOES"
+
+    def __init__(self, context: Any, object_id: int, state: Any) -> None:
+        super().__init__(context, object_id)
+        self._state = state  # a state.VertexArrayState
+        self._ever_bound = False  # isVertexArrayOES is false until the first bind
+
+
 @dataclass
 class Attachment:
     """What one framebuffer attachment point refers to."""

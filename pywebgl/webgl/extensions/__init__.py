@@ -59,6 +59,7 @@ _MODULES: tuple[str, ...] = (
     "angle_instanced_arrays",
     "oes_element_index_uint",
     "oes_standard_derivatives",
+    "oes_vertex_array_object",
     "webgl_lose_context",
 )
 
