@@ -30,12 +30,17 @@ from dataclasses import dataclass
 __all__ = [
     "BUILTIN_FUNCTIONS",
     "DERIVATIVES_EXTENSION",
+    "MULTI_DRAW_EXTENSION",
     "BuiltinSignature",
     "is_builtin",
     "lookup",
 ]
 
 DERIVATIVES_EXTENSION = "GL_OES_standard_derivatives"
+# WEBGL_multi_draw's GLSL side: the vertex shader built-in ``highp int gl_DrawID``, the index
+# of the draw within a multiDraw* call (0 for every other draw); the checker declares it
+# only when ``#extension GL_ANGLE_multi_draw`` enables it (check.Checker._install_builtins)
+MULTI_DRAW_EXTENSION = "GL_ANGLE_multi_draw"
 
 BOTH = frozenset({"vertex", "fragment"})
 VERTEX = frozenset({"vertex"})

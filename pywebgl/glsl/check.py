@@ -247,6 +247,12 @@ class Checker:
         if self.stage == "vertex":
             var("gl_Position", "vec4", "out")
             var("gl_PointSize", "float", "out", "mediump")
+            # GL_ANGLE_multi_draw (WEBGL_multi_draw): read-only, a uniform of the draw
+            from .builtins import MULTI_DRAW_EXTENSION
+
+            beh = self.ext.get(MULTI_DRAW_EXTENSION) or self.ext.get("all")
+            if beh in ("enable", "require", "warn"):
+                var("gl_DrawID", "int", "uniform", "highp")
         else:
             var("gl_FragCoord", "vec4", "in", "mediump")
             var("gl_FrontFacing", "bool", "in", None)

@@ -1350,6 +1350,8 @@ def generate(unit: Any) -> Kernel:
     used = unit.builtins_used
     if "gl_DepthRange" in used:
         em("b_gl_DepthRange = _depth_range(U)")
+    if "gl_DrawID" in used:  # WEBGL_multi_draw: U["gl_DrawID"], 0 when the draw gives none
+        em(f"b_gl_DrawID = {uniform_loader(Type('int'), 'gl_DrawID')}")
     if unit.stage == "vertex":
         em(f"b_gl_Position = {head.const(zero_value(Type('vec4')))}")
         em(f"b_gl_PointSize = {head.const(np.ones(1, dtype=F32))}")

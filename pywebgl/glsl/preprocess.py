@@ -66,7 +66,10 @@ from .lexer import (
 from .tokens import Diagnostic, PreprocessResult, Token, TokenKind
 
 # WebGL extension name (getExtension) -> GLSL #extension name / macro.
-SUPPORTED_EXTENSIONS: dict[str, str] = {"OES_standard_derivatives": "GL_OES_standard_derivatives"}
+SUPPORTED_EXTENSIONS: dict[str, str] = {
+    "OES_standard_derivatives": "GL_OES_standard_derivatives",
+    "WEBGL_multi_draw": "GL_ANGLE_multi_draw",  # gl_DrawID (builtins.MULTI_DRAW_EXTENSION)
+}
 BEHAVIOURS = ("require", "enable", "warn", "disable")
 
 # Total tokens macro substitution may produce for one shader before we give up, and how deeply

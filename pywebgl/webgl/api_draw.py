@@ -93,10 +93,12 @@ class DrawAPI:
     def drawElements(self: Any, mode: int, count: int, type: int, offset: int) -> None:  # noqa: A002
         self._run_plan(self._plan_elements("drawElements", mode, count, type, offset, 1))
 
-    def _run_plan(self: Any, plan: _DrawPlan | bool | None) -> None:
+    def _run_plan(self: Any, plan: _DrawPlan | bool | None, draw_id: int = 0) -> None:
+        """Execute a validated draw; ``draw_id`` is its index in a multi-draw (gl_DrawID)."""
         if isinstance(plan, _DrawPlan):
             self._submit_draw(plan.prepared, plan.mode, plan.count, first=plan.first,
-                              indices=plan.indices, instances=plan.instances)
+                              indices=plan.indices, instances=plan.instances,
+                              draw_index=draw_id)
 
     def _plan_arrays(
         self: Any, fn: str, mode: int, first: int, count: int, primcount: int,
@@ -274,7 +276,7 @@ class DrawAPI:
 
     def _submit_draw(
         self: Any, prepared: tuple, mode: int, count: int, *, first: int,
-        indices: np.ndarray | None, instances: int = 1,
+        indices: np.ndarray | None, instances: int = 1, draw_index: int = 0,
     ) -> None:  # fmt: skip
         link, values, target, textures = prepared
         attributes: dict[int, AttributeSource] = {}
@@ -289,6 +291,9 @@ class DrawAPI:
             else:
                 attributes[loc] = AttributeSource(False, current[loc].copy())
         self._draw_counter += 1
+        uniforms = dict(values)
+        if draw_index:  # WEBGL_multi_draw's gl_DrawID (the shader reads 0 when absent)
+            uniforms["gl_DrawID"] = np.array([draw_index], dtype=np.int32)
         call = DrawCall(
             executable=link.executable,
             mode=mode,
@@ -296,7 +301,7 @@ class DrawAPI:
             first=first,
             indices=indices,
             attributes=attributes,
-            uniforms=dict(values),
+            uniforms=uniforms,
             textures=textures,
             state=snapshot_fixed(self._fixed),
             target=target,

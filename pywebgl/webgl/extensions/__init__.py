@@ -61,6 +61,7 @@ _MODULES: tuple[str, ...] = (
     "oes_standard_derivatives",
     "oes_vertex_array_object",
     "webgl_lose_context",
+    "webgl_multi_draw",
 )
 
 
