@@ -263,8 +263,9 @@ def format_log(recorder: Any) -> str:
         else:
             c = e.call
             kind = "drawElements" if c.indices is not None else "drawArrays"
+            inst = f" x {c.instance_count} instances" if c.instance_count != 1 else ""
             lines.append(
                 f"  {e.index:3d}  draw {c.draw_id}: {kind} {names.mode(c.mode)} count {c.count}"
-                f"  {e.program}  ({where})"
+                f"{inst}  {e.program}  ({where})"
             )
     return "\n".join(lines)

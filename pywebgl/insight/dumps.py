@@ -65,6 +65,7 @@ def summary(
             "mode": names.mode(call.mode),
             "program": event.program,
             "count": call.count,
+            "instances": call.instance_count,
             "indexed": call.indices is not None,
             "varyings": [
                 {"name": s.name, "type": s.type_name, "components": s.components}
