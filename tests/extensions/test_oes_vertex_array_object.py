@@ -259,7 +259,9 @@ def test_context_loss_invalidates_vertex_arrays():
     lose = gl.getExtension("WEBGL_lose_context")
     lose.loseContext()
     assert gl.getError() == gl.CONTEXT_LOST_WEBGL
-    assert ext.createVertexArrayOES() is None
+    born_lost = ext.createVertexArrayOES()  # not null: an invalidated object
+    assert isinstance(born_lost, WebGLVertexArrayObjectOES) and born_lost._context is None
+    assert ext.isVertexArrayOES(born_lost) is False
     assert ext.isVertexArrayOES(vao) is False
     assert ext.bindVertexArrayOES(vao) is None and gl.getError() == gl.NO_ERROR
     lose.restoreContext()

@@ -40,10 +40,12 @@ def buffer_referenced(gl: Any, buffer: WebGLBuffer) -> bool:
 class OES_vertex_array_object(ExtensionObject):  # noqa: N801 - the extension's WebGL name
     VERTEX_ARRAY_BINDING_OES = E.VERTEX_ARRAY_BINDING_OES
 
-    def createVertexArrayOES(self) -> WebGLVertexArrayObjectOES | None:
-        gl = self._live()
-        if gl is None:
-            return None  # the IDL's result is nullable: null on a lost context
+    def createVertexArrayOES(self) -> WebGLVertexArrayObjectOES:
+        gl = self._gl
+        if self._live() is None:
+            # as the context's create* (WebGL 1.0 section 5.15.2; conformance context-lost):
+            # a new object already invalidated, belonging to no live context
+            return WebGLVertexArrayObjectOES(None, gl._new_id(), VertexArrayState())
         return WebGLVertexArrayObjectOES(gl, gl._new_id(), VertexArrayState())
 
     def deleteVertexArrayOES(self, arrayObject: WebGLVertexArrayObjectOES | None) -> None:  # noqa: N803
