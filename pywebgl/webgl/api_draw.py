@@ -102,11 +102,16 @@ class DrawAPI:
 
     def _plan_arrays(
         self: Any, fn: str, mode: int, first: int, count: int, primcount: int,
-        *, instanced: bool = False,
+        *, instanced: bool = False, state: tuple | None = None,
     ) -> _DrawPlan | bool | None:  # fmt: skip
         """Validate a drawArrays(Instanced): a plan to execute, True for a valid draw of
-        nothing, None after recording an error."""
+        nothing, None after recording an error.  ``state``: ``_draw_state``'s result, when
+        the caller (a multi-draw) checked it already."""
         md, fi, n, inst = V.to_int(mode), V.to_int(first), V.to_int(count), V.to_int(primcount)
+        if instanced:
+            state = self._instanced_state(fn, inst, state)
+            if state is None:
+                return None
         if md not in V.DRAW_MODES:
             self._error(E.INVALID_ENUM, f"{fn}: mode")
             return None
@@ -114,8 +119,8 @@ class DrawAPI:
             self._error(E.INVALID_VALUE, f"{fn}: negative first/count/primcount")
             return None
         drawn = n if inst else 0  # primcount 0 draws nothing: no range checks
-        prepared = self._prepare_draw(fn, drawn)
-        if prepared is None or (instanced and not self._zero_divisor_active(prepared, fn)):
+        prepared = self._prepare_draw(fn, drawn, state)
+        if prepared is None or (instanced and inst and not self._zero_divisor_active(prepared, fn)):
             return None
         if drawn and not self._check_attrib_ranges(prepared, fi + n - 1, fn, inst):
             return None
@@ -128,11 +133,15 @@ class DrawAPI:
 
     def _plan_elements(
         self: Any, fn: str, mode: int, count: int, type: int, offset: int,  # noqa: A002
-        primcount: int, *, instanced: bool = False,
+        primcount: int, *, instanced: bool = False, state: tuple | None = None,
     ) -> _DrawPlan | bool | None:  # fmt: skip
         """Validate a drawElements(Instanced), as ``_plan_arrays``."""
         md, n, ty = V.to_int(mode), V.to_int(count), V.to_int(type)
         off, inst = V.to_intptr(offset), V.to_int(primcount)
+        if instanced:
+            state = self._instanced_state(fn, inst, state)
+            if state is None:
+                return None
         if md not in V.DRAW_MODES:
             self._error(E.INVALID_ENUM, f"{fn}: mode")
             return None
@@ -148,7 +157,8 @@ class DrawAPI:
         if off < 0:
             self._error(E.INVALID_VALUE, f"{fn}: negative offset")
             return None
-        if off % dtype.itemsize:  # WebGL 1.0 section 6.4
+        # WebGL 1.0 section 6.4; an instanced draw of 0 instances skips it, as Chromium does
+        if off % dtype.itemsize and (inst or not instanced):
             self._error(E.INVALID_OPERATION, f"{fn}: offset not a multiple of the type")
             return None
         ebuf = self._vertex_array.element_array_buffer
@@ -160,8 +170,8 @@ class DrawAPI:
         if drawn and off + n * dtype.itemsize > ebuf._data.size:
             self._error(E.INVALID_OPERATION, f"{fn}: indices outside the buffer")
             return None
-        prepared = self._prepare_draw(fn, drawn)
-        if prepared is None or (instanced and not self._zero_divisor_active(prepared, fn)):
+        prepared = self._prepare_draw(fn, drawn, state)
+        if prepared is None or (instanced and inst and not self._zero_divisor_active(prepared, fn)):
             return None
         if drawn == 0:
             return True
@@ -174,6 +184,20 @@ class DrawAPI:
             return None
         return _DrawPlan(prepared, md, n, 0, indices, inst)
 
+    def _instanced_state(self: Any, fn: str, primcount: int, state: tuple | None
+                         ) -> tuple | None:
+        """The instanced entry points check in Chromium's order: the WebGL layer's rendering
+        state first (program, framebuffer, stencil rule: ``_draw_state``), then primcount < 0
+        (INVALID_VALUE) before the mode and the other arguments."""
+        if state is None:
+            state = self._draw_state(fn)
+            if state is None:
+                return None
+        if primcount < 0:
+            self._error(E.INVALID_VALUE, f"{fn}: negative primcount")
+            return None
+        return state
+
     def _zero_divisor_active(self: Any, prepared: tuple, fn: str) -> bool:
         """ANGLE_instanced_arrays: an instanced draw needs an attribute the program reads with
         divisor 0 (INVALID_OPERATION otherwise).  As ANGLE (Chromium) checks it, the
@@ -184,8 +208,9 @@ class DrawAPI:
         self._error(E.INVALID_OPERATION, f"{fn}: no active attribute has divisor 0")
         return False
 
-    def _prepare_draw(self: Any, fn: str, count: int) -> tuple | None:
-        """Validation shared by both draws (everything but the vertex range)."""
+    def _draw_state(self: Any, fn: str) -> tuple | None:
+        """The rendering state every draw needs: a program in use, a complete framebuffer,
+        the WebGL stencil rule.  (link, uniform values, target) or None after an error."""
         exe = self._executable(self._program.current)
         if exe is None:
             self._error(E.INVALID_OPERATION, f"{fn}: no valid program in use")
@@ -204,6 +229,16 @@ class DrawAPI:
         ):
             self._error(E.INVALID_OPERATION, f"{fn}: front/back stencil settings differ")
             return None
+        return link, values, target
+
+    def _prepare_draw(self: Any, fn: str, count: int, state: tuple | None = None) -> tuple | None:
+        """Validation shared by the draws (everything but the vertex range); ``state`` is
+        ``_draw_state``'s result when the caller checked it already."""
+        if state is None:
+            state = self._draw_state(fn)
+            if state is None:
+                return None
+        link, values, target = state
         if count == 0:
             # A draw of nothing is validated up to here (program, framebuffer, WebGL stencil
             # rule) and then skipped, as browsers do: conformance webgl-specific draws 0

@@ -288,3 +288,38 @@ def test_methods_of_a_lost_context_do_nothing():
     assert ext.drawElementsInstancedANGLE(gl.TRIANGLES, 6, gl.UNSIGNED_SHORT, 0, 4) is None
     assert ext.vertexAttribDivisorANGLE(0, 1) is None
     assert gl.getError() == gl.NO_ERROR
+
+
+# The order Chromium reports errors in when one call has several faults (probed in headless
+# Chromium, ANGLE on SwiftShader): the rendering state first, then primcount, the mode, the
+# other arguments; the divisor rule only for primcount > 0; with primcount 0 an unaligned
+# index offset goes unreported.
+def test_error_order_as_chromium():
+    gl = context()
+    ext, _ = instanced_scene(gl)
+    quads, float_type = 0x0007, 0x1406
+    for i in (POSITION, OFFSET, COLOR):
+        ext.vertexAttribDivisorANGLE(i, 1)
+    cases = [
+        (lambda: ext.drawArraysInstancedANGLE(gl.TRIANGLES, 0, 3, 0), gl.NO_ERROR),
+        (lambda: ext.drawArraysInstancedANGLE(gl.TRIANGLES, 0, 0, 2), gl.INVALID_OPERATION),
+        (lambda: ext.drawArraysInstancedANGLE(quads, 0, 3, 2), gl.INVALID_ENUM),
+        (lambda: ext.drawArraysInstancedANGLE(quads, 0, 3, -1), gl.INVALID_VALUE),
+        (lambda: ext.drawElementsInstancedANGLE(gl.TRIANGLES, 3, float_type, 0, -1),
+         gl.INVALID_VALUE),
+        (lambda: ext.drawElementsInstancedANGLE(gl.TRIANGLES, 3, gl.UNSIGNED_SHORT, 0, 0),
+         gl.INVALID_OPERATION),  # no element buffer, even for 0 instances
+        (lambda: ext.vertexAttribDivisorANGLE(POSITION, 0), gl.NO_ERROR),
+        (lambda: ext.drawElementsInstancedANGLE(gl.TRIANGLES, -1, float_type, 0, 1),
+         gl.INVALID_VALUE),
+        (lambda: (elements(gl, [0, 1, 2]),
+                  ext.drawElementsInstancedANGLE(gl.TRIANGLES, 3, gl.UNSIGNED_SHORT, 1, 0)),
+         gl.NO_ERROR),
+        (lambda: ext.drawElementsInstancedANGLE(gl.TRIANGLES, 3, gl.UNSIGNED_SHORT, 1, 1),
+         gl.INVALID_OPERATION),
+        (lambda: (gl.useProgram(None), ext.drawArraysInstancedANGLE(quads, 0, 3, -1)),
+         gl.INVALID_OPERATION),
+    ]
+    for k, (call, want) in enumerate(cases):
+        call()
+        assert errors(gl) == ([] if want == gl.NO_ERROR else [want]), k

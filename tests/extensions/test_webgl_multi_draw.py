@@ -262,3 +262,16 @@ def test_macro_defined_only_when_enabled_on_the_context():
            "void main() { gl_Position = vec4(0.0); }")
     assert "defined" in _log(src)
     assert _log(src, extensions=frozenset()) == ""
+
+
+def test_rendering_state_is_checked_once_after_the_lists_as_chromium():
+    gl, ext = scene(False, DRAW_ID_VS, indexed=False, instanced=False)
+    gl.useProgram(None)
+    ext.multiDrawArraysWEBGL(gl.TRIANGLES, [0], 0, [3], 0, -1)
+    assert errors(gl) == [gl.INVALID_VALUE]
+    ext.multiDrawArraysWEBGL(gl.TRIANGLES, [0], 1, [3], 0, 1)
+    assert errors(gl) == [gl.INVALID_OPERATION]
+    ext.multiDrawArraysWEBGL(gl.TRIANGLES, [0], 0, [3], 0, 0)  # nothing to draw, no check
+    assert errors(gl) == []
+    ext.multiDrawArraysWEBGL(0x0007, [0], 0, [3], 0, 1)  # no program before the bad mode
+    assert errors(gl) == [gl.INVALID_OPERATION]

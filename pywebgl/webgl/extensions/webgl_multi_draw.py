@@ -5,11 +5,12 @@ Each ``multiDraw*`` stands for the sequence of plain (or instanced) draws its li
 draw i taking the lists' elements at ``offset + i``.  The lists are ``Int32Array``s (NumPy
 arrays) or sequences of numbers.  Errors, in the order Chromium reports them: drawcount < 0
 is INVALID_VALUE; a list offset at or past the list's end, or fewer than drawcount elements
-from the offset on, is INVALID_OPERATION; then every draw is validated as the draw it stands
-for, and the first failing one's error is the call's, before anything is drawn.  Draw i runs
-with the vertex shader built-in ``gl_DrawID`` = i (GLSL ``#extension GL_ANGLE_multi_draw``;
-every other draw sees 0).  Enabling this extension enables ANGLE_instanced_arrays too, whose
-rules the instanced forms follow.
+from the offset on, is INVALID_OPERATION; drawcount 0 then does nothing; the rendering state
+(program, framebuffer, stencil rule) is checked once; then every draw is validated as the draw
+it stands for, and the first failing one's error is the call's, before anything is drawn.
+Draw i runs with the vertex shader built-in ``gl_DrawID`` = i (GLSL ``#extension
+GL_ANGLE_multi_draw``; every other draw sees 0).  Enabling this extension enables
+ANGLE_instanced_arrays too, whose rules the instanced forms follow.
 """
 
 from __future__ import annotations
@@ -91,9 +92,11 @@ class WEBGL_multi_draw(ExtensionObject):  # noqa: N801 - the extension's WebGL n
 
     # -- shared ---------------------------------------------------------------------------
     def _lists(self, fn: str, lists: list[tuple[Any, Any, str]], drawcount: Any
-               ) -> tuple[Any, list[np.ndarray]] | None:
-        """Convert the lists (a wrong type is a TypeError) and check drawcount and the
-        offsets.  On a lost context nothing is converted and nothing happens."""
+               ) -> tuple[Any, list[np.ndarray], tuple] | None:
+        """Convert the lists (a wrong type is a TypeError), check drawcount and the offsets,
+        then (for a drawcount > 0) the rendering state, once for all draws, as Chromium does.
+        None when there is nothing to draw or after an error; on a lost context nothing is
+        converted and nothing happens."""
         gl = self._live()
         if gl is None:
             return None
@@ -109,7 +112,10 @@ class WEBGL_multi_draw(ExtensionObject):  # noqa: N801 - the extension's WebGL n
                 gl._error(E.INVALID_OPERATION, f"{fn}: {name} offset/drawcount out of bounds")
                 return None
             out.append(values[off : off + n])
-        return gl, out
+        if n == 0:
+            return None  # nothing drawn: not even the program is checked (Chromium)
+        state = gl._draw_state(fn)
+        return None if state is None else (gl, out, state)
 
     def _arrays(self, fn: str, mode: int, firsts: tuple, counts: tuple,
                 instances: tuple | None, drawcount: int) -> None:
@@ -119,13 +125,13 @@ class WEBGL_multi_draw(ExtensionObject):  # noqa: N801 - the extension's WebGL n
         checked = self._lists(fn, lists, drawcount)
         if checked is None:
             return
-        gl, values = checked
+        gl, values, state = checked
         inst = values[2] if instances is not None else np.ones_like(values[0])
         plans = []
         for first, count, primcount in zip(values[0].tolist(), values[1].tolist(),
                                            inst.tolist(), strict=True):
             plan = gl._plan_arrays(fn, mode, first, count, primcount,
-                                   instanced=instances is not None)
+                                   instanced=instances is not None, state=state)
             if plan is None:
                 return
             plans.append(plan)
@@ -139,13 +145,13 @@ class WEBGL_multi_draw(ExtensionObject):  # noqa: N801 - the extension's WebGL n
         checked = self._lists(fn, lists, drawcount)
         if checked is None:
             return
-        gl, values = checked
+        gl, values, state = checked
         inst = values[2] if instances is not None else np.ones_like(values[0])
         plans = []
         for count, offset, primcount in zip(values[0].tolist(), values[1].tolist(),
                                             inst.tolist(), strict=True):
             plan = gl._plan_elements(fn, mode, count, type, offset, primcount,
-                                     instanced=instances is not None)
+                                     instanced=instances is not None, state=state)
             if plan is None:
                 return
             plans.append(plan)
