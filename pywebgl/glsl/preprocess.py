@@ -71,6 +71,7 @@ SUPPORTED_EXTENSIONS: dict[str, str] = {
     "WEBGL_draw_buffers": "GL_EXT_draw_buffers",
     "EXT_frag_depth": "GL_EXT_frag_depth",
     "EXT_shader_texture_lod": "GL_EXT_shader_texture_lod",
+    "WEBGL_multi_draw": "GL_ANGLE_multi_draw",  # gl_DrawID (builtins.MULTI_DRAW_EXTENSION)
 }
 BEHAVIOURS = ("require", "enable", "warn", "disable")
 

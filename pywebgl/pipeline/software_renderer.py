@@ -283,7 +283,7 @@ class SoftwareRenderer:
 
     def _draw(self, call: DrawCall) -> None:
         target = call.target
-        if target is None or call.count <= 0:
+        if target is None or call.count <= 0 or call.instance_count <= 0:
             return
         if self._pending is not None and not self._pending.holds(target):
             self._flush()  # before vertex shading: it may sample the pending target's texture
@@ -302,7 +302,7 @@ class SoftwareRenderer:
         # EXT_clip_control: y flip (facing with it) and z in [0, 1] (pipeline/view_volume.py)
         vb, state = apply_clip_control(vb, state)
         # 3. primitive assembly
-        prims = assemble(call.mode, vb.elements, call.draw_id)
+        prims = assemble(call.mode, vb.elements, call.draw_id, vb.instances)
         edges = None
         if prims.kind == KIND_TRIANGLE and line_mode(state):  # WEBGL_polygon_mode LINE
             prims, edges = triangle_edges(vb, prims, state, target.depth_bits)

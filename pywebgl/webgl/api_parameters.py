@@ -178,6 +178,8 @@ class ParameterAPI:
         found, value = DB.parameter(self, p)
         if found:
             return value
+        if p == E.VERTEX_ARRAY_BINDING_OES and self._extension_enabled("OES_vertex_array_object"):
+            return self._vertex_array_binding
         getter = PARAMETERS.get(p)
         if getter is None:
             found, value = X.parameter(self, p)  # fixed-function extension state

@@ -46,6 +46,7 @@ from pywebgl.webgl.context_factory import register_context_factory
 from pywebgl.webgl.enums import WebGLConstants
 from pywebgl.webgl.errors import ErrorFlags, WebGLDebugError
 from pywebgl.webgl.extensions import extension_names, lookup
+from pywebgl.webgl.extensions.oes_vertex_array_object import buffer_referenced
 from pywebgl.webgl.memory import StorageBudget
 from pywebgl.webgl.objects import (
     WebGLBuffer,
@@ -61,6 +62,7 @@ from pywebgl.webgl.state import (
     ClearValues,
     ContextAttributes,
     FramebufferBindings,
+    GenericAttribs,
     Hints,
     MultisampleState,
     PixelStore,
@@ -135,7 +137,10 @@ class WebGLRenderingContext(
         self._storage = StorageBudget()  # limits.MAX_RESOURCE_BYTES (memory.py)
         # -- state grouped by spec area --
         self._buffers = BufferBindings()
-        self._vertex_array = VertexArrayState()
+        self._default_vertex_array = VertexArrayState()
+        self._vertex_array = self._default_vertex_array  # the bound VAO's (default: its own)
+        self._vertex_array_binding: Any = None  # WebGLVertexArrayObjectOES or None (default)
+        self._generic_attribs = GenericAttribs()
         self._textures = TextureUnits()
         self._pixel_store = PixelStore()
         self._framebuffers = FramebufferBindings()
@@ -392,7 +397,12 @@ class WebGLRenderingContext(
         for attrib in va.attribs:
             if attrib.buffer is buffer:
                 attrib.buffer = None
-        self._storage.release_deleted(buffer)
+        # only the bound vertex array lets go of it: other vertex arrays
+        # (OES_vertex_array_object) keep drawing from it, so its data stays while one refers to it
+        if not self._extension_enabled("OES_vertex_array_object") or not buffer_referenced(
+            self, buffer
+        ):
+            self._storage.release_deleted(buffer)
 
     def deleteTexture(self, texture: WebGLTexture | None) -> None:
         if not self._owned_for_delete(texture, WebGLTexture, "texture"):

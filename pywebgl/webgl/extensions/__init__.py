@@ -56,6 +56,7 @@ class ExtensionObject:
 
 # getSupportedExtensions() order.  Chromium sorts its list alphabetically; so do we.
 _MODULES: tuple[str, ...] = (
+    "angle_instanced_arrays",
     "ext_blend_minmax",
     "ext_clip_control",
     "ext_color_buffer_half_float",
@@ -78,6 +79,7 @@ _MODULES: tuple[str, ...] = (
     "oes_texture_float_linear",
     "oes_texture_half_float",
     "oes_texture_half_float_linear",
+    "oes_vertex_array_object",
     "stackgl_destroy_context",
     "stackgl_resize_drawingbuffer",
     "webgl_color_buffer_float",
@@ -91,6 +93,7 @@ _MODULES: tuple[str, ...] = (
     "webgl_depth_texture",
     "webgl_draw_buffers",
     "webgl_lose_context",
+    "webgl_multi_draw",
     "webgl_polygon_mode",
 )
 
