@@ -256,14 +256,7 @@ def run_pywebgl(scene: Scene, compiled: bool | None = None) -> tuple[Run, dict]:
 
 
 def load() -> dict[str, dict]:
-    if not DATA.is_file():
-        return {}
-    saved = C.ORACLE
-    try:
-        C.ORACLE = DATA
-        return C.load_oracle()
-    finally:
-        C.ORACLE = saved
+    return C.load_oracle(DATA)
 
 
 def main(argv: list[str]) -> int:
