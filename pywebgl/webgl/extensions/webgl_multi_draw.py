@@ -15,6 +15,7 @@ ANGLE_instanced_arrays too, whose rules the instanced forms follow.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -119,27 +120,26 @@ class WEBGL_multi_draw(ExtensionObject):  # noqa: N801 - the extension's WebGL n
 
     def _arrays(self, fn: str, mode: int, firsts: tuple, counts: tuple,
                 instances: tuple | None, drawcount: int) -> None:
-        lists = [(*firsts, "firsts"), (*counts, "counts")]
-        if instances is not None:
-            lists.append((*instances, "instanceCounts"))
-        checked = self._lists(fn, lists, drawcount)
-        if checked is None:
-            return
-        gl, values, state = checked
-        inst = values[2] if instances is not None else np.ones_like(values[0])
-        plans = []
-        for first, count, primcount in zip(values[0].tolist(), values[1].tolist(),
-                                           inst.tolist(), strict=True):
-            plan = gl._plan_arrays(fn, mode, first, count, primcount,
+        def plan(gl: Any, first: int, count: int, primcount: int, state: tuple) -> Any:
+            return gl._plan_arrays(fn, mode, first, count, primcount,
                                    instanced=instances is not None, state=state)
-            if plan is None:
-                return
-            plans.append(plan)
-        _run(gl, plans)
+
+        self._draw_each(fn, [(*firsts, "firsts"), (*counts, "counts")], instances, drawcount,
+                        plan)
 
     def _elements(self, fn: str, mode: int, counts: tuple, type: int,  # noqa: A002
                   offsets: tuple, instances: tuple | None, drawcount: int) -> None:
-        lists = [(*counts, "counts"), (*offsets, "offsets")]
+        def plan(gl: Any, count: int, offset: int, primcount: int, state: tuple) -> Any:
+            return gl._plan_elements(fn, mode, count, type, offset, primcount,
+                                     instanced=instances is not None, state=state)
+
+        self._draw_each(fn, [(*counts, "counts"), (*offsets, "offsets")], instances, drawcount,
+                        plan)
+
+    def _draw_each(self, fn: str, lists: list, instances: tuple | None, drawcount: int,
+                   plan: Callable[[Any, int, int, int, tuple], Any]) -> None:
+        """Check the lists, then plan every draw (the first error stops all, nothing drawn),
+        then run them in order."""
         if instances is not None:
             lists.append((*instances, "instanceCounts"))
         checked = self._lists(fn, lists, drawcount)
@@ -148,13 +148,12 @@ class WEBGL_multi_draw(ExtensionObject):  # noqa: N801 - the extension's WebGL n
         gl, values, state = checked
         inst = values[2] if instances is not None else np.ones_like(values[0])
         plans = []
-        for count, offset, primcount in zip(values[0].tolist(), values[1].tolist(),
-                                            inst.tolist(), strict=True):
-            plan = gl._plan_elements(fn, mode, count, type, offset, primcount,
-                                     instanced=instances is not None, state=state)
-            if plan is None:
+        for a, b, primcount in zip(values[0].tolist(), values[1].tolist(), inst.tolist(),
+                                   strict=True):
+            one = plan(gl, a, b, primcount, state)
+            if one is None:
                 return
-            plans.append(plan)
+            plans.append(one)
         _run(gl, plans)
 
 
