@@ -13,7 +13,7 @@ const extensions = require('./extensions')
 const { objArg, bufferArg, viewArg, float32Arg, int32Arg, conversion, lostValue } = require('./arguments')
 
 const STATE = Symbol('pywebgl.state')
-const OP = { READ_CANVAS: -7, RESIZE: -3, DESTROY: -4 }
+const OP = { READ_CANVAS: -7, RESIZE: -3, DESTROY: -4, PRESENT: -11 }
 const CONTEXT_LOST_WEBGL = TABLE.constants.CONTEXT_LOST_WEBGL
 const MAX_BLOB = 2 ** 31 // no pywebgl buffer is larger: bigger data is OUT_OF_MEMORY
 const STACKGL = ['STACKGL_destroy_context', 'STACKGL_resize_drawingbuffer']
@@ -364,6 +364,14 @@ proto[Symbol.for('pywebgl.pixels')] = function pixels () {
   const r = s.call(`,${OP.READ_CANVAS}`, null)
   const data = new Uint8Array(s.bridge.replyBlobs[r.px])
   return { width: r.w, height: r.h, data }
+}
+
+// The window composited the canvas (after an animation frame's callbacks): a drawing buffer
+// drawn into since the last present becomes the shown frame and, without
+// preserveDrawingBuffer, is cleared (WebGL 1.0 section 2.2). Queued: no reply is awaited.
+proto[Symbol.for('pywebgl.present')] = function present () {
+  const s = state(this)
+  if (!s.lost && !s.bridge.dead) s.queue(`,${OP.PRESENT}`)
 }
 
 proto._markLost = function _markLost (reason) {

@@ -108,3 +108,14 @@ test('a dedicated Worker runs its script in a thread; messages and transfers bot
   assert.deepEqual(run('pages/workers.html').result,
     { complete: true, pass: 4, fail: 0, skip: 0, error: null });
 });
+
+test('each animation frame ends with a composite: a preserveDrawingBuffer: false buffer is cleared',
+  { skip: bridgePackage() ? false : 'needs the pywebgl Node package (node/index.js)' }, () => {
+    assert.deepEqual(run('pages/compositing.html').result,
+      { complete: true, pass: 7, fail: 0, skip: 0, error: null });
+  });
+
+test('an exception in an animation frame callback is the page error; the next callback runs', () => {
+  assert.deepEqual(run('pages/frame-throws.html').result,
+    { complete: true, pass: 1, fail: 0, skip: 0, error: 'pages/frame-throws.html:5: Error: frame callback fails' });
+});

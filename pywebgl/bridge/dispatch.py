@@ -32,10 +32,11 @@ from pywebgl.webgl.timer_queries import task_boundary
 OP_SELECT, OP_CREATE, OP_RESIZE, OP_DESTROY = -1, -2, -3, -4
 OP_EXT_CALL, OP_DECODE_IMAGE, OP_READ_CANVAS, OP_RELEASE = -5, -6, -7, -8
 OP_TASK_BOUNDARY = -10  # the Node event loop turned (timer query results become available)
+OP_PRESENT = -11  # the window composited the canvas (Canvas.present, WebGL 1.0 section 2.2)
 OP_ARITY = {
     OP_SELECT: 1, OP_CREATE: 4, OP_RESIZE: 2, OP_DESTROY: 0,
     OP_EXT_CALL: 3, OP_DECODE_IMAGE: 1, OP_READ_CANVAS: 0, OP_RELEASE: 1,
-    OP_TASK_BOUNDARY: 0,
+    OP_TASK_BOUNDARY: 0, OP_PRESENT: 0,
 }  # fmt: skip
 
 _BUFFER_TYPES = {"AllowSharedBufferSource", "BufferSource", "ArrayBufferView"}
@@ -209,12 +210,17 @@ class Session:
             canvas = self.canvases.get(ctx_id)
             if canvas is None:
                 return None
-            rgba = canvas.to_array()
+            rgba = canvas.source_array()
             return wire.Pixels(rgba, {"w": rgba.shape[1], "h": rgba.shape[0]})
         if code == OP_TASK_BOUNDARY:
             ctx = self.contexts.get(ctx_id)
             if ctx is not None:
                 task_boundary(ctx)
+            return None
+        if code == OP_PRESENT:
+            canvas = self.canvases.get(ctx_id)
+            if canvas is not None:
+                canvas.present()
             return None
         if code == OP_RELEASE:
             for oid in args[0]:

@@ -16,6 +16,11 @@
   drawing buffer holds premultiplied colour and is divided by alpha here, which is what a
   browser shows when compositing onto a transparent page.  With ``alpha: false`` alpha is 255.
   A canvas whose context is lost shows transparent black.
+* ``source_array()`` is what reading the canvas as an image (``drawImage``, ``texImage2D``,
+  ``toDataURL``) gives: the drawing buffer as it is now, so after a ``present()`` without
+  ``preserveDrawingBuffer`` it is the cleared buffer.  WebGL 1.0 section 2.2 leaves that read
+  undefined; browsers read the drawing buffer, and conformance
+  context/context-attribute-preserve-drawing-buffer.html expects it cleared.
 * Events (``events.EventTarget``): ``addEventListener``/``removeEventListener``/
   ``dispatchEvent``; the context fires ``webglcontextlost`` and ``webglcontextrestored`` here.
   A restore that was asked for (``WEBGL_lose_context.restoreContext()`` after the lost event
@@ -117,11 +122,11 @@ class Canvas(EventTarget):
         self._dirty = True
 
     # -- pixels out ----------------------------------------------------------------------------
-    def _shown_rgba_bottom_up(self) -> np.ndarray:
+    def _shown_rgba_bottom_up(self, *, drawing_buffer: bool = False) -> np.ndarray:
         ctx = self._context
         if ctx is None or is_lost(ctx):
             return np.zeros((self._height, self._width, 4), dtype=np.uint8)
-        if self._displayed is not None and not self._dirty:
+        if self._displayed is not None and not self._dirty and not drawing_buffer:
             rgba = self._displayed
         else:
             rgba = ctx._drawing_buffer_color()
@@ -136,6 +141,11 @@ class Canvas(EventTarget):
     def to_array(self) -> np.ndarray:
         """What the canvas shows, uint8 (height, width, 4), row 0 = top, straight alpha."""
         return np.ascontiguousarray(self._shown_rgba_bottom_up()[::-1])
+
+    def source_array(self) -> np.ndarray:
+        """The drawing buffer as an image source reads it (see the module docstring), uint8
+        (height, width, 4), row 0 = top, straight alpha."""
+        return np.ascontiguousarray(self._shown_rgba_bottom_up(drawing_buffer=True)[::-1])
 
     def to_image(self) -> Image.Image:
         """What the canvas shows as a Pillow RGBA image."""

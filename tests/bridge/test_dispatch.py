@@ -10,7 +10,16 @@ import numpy as np
 import pytest
 
 from pywebgl.bridge import wire
-from pywebgl.bridge.dispatch import OP_CREATE, OP_DESTROY, OP_RELEASE, OP_RESIZE, OP_SELECT, Session
+from pywebgl.bridge.dispatch import (
+    OP_CREATE,
+    OP_DESTROY,
+    OP_PRESENT,
+    OP_READ_CANVAS,
+    OP_RELEASE,
+    OP_RESIZE,
+    OP_SELECT,
+    Session,
+)
 from pywebgl.webgl import enums as E
 
 KIND_U8, KIND_F32, KIND_DATAVIEW = 2, 8, 12
@@ -107,6 +116,22 @@ def test_read_pixels_returns_the_filled_bytes(client: Client):
     reply, _ = client.send([client.op("readPixels"), 0, 0, 1, 1, E.RGBA, E.UNSIGNED_BYTE, None,
                             client.op("getError")])
     assert reply["r"] == E.INVALID_VALUE  # null destination (WebGL 1.0 section 5.14.12)
+
+
+def test_present_composites_the_canvas_and_clears_unless_preserved(client: Client):
+    # -11 is the window compositing after an animation frame (WebGL 1.0 section 2.2); -7
+    # then reads the drawing buffer as an image source does
+    cleared, kept = client.context(1, 1), client.context(1, 1, {"preserveDrawingBuffer": True})
+    for cid in (cleared, kept):
+        client.send([OP_SELECT, cid, client.op("clearColor"), 0, 1, 0, 1,
+                     client.op("clear"), E.COLOR_BUFFER_BIT,
+                     client.op("enable"), E.SCISSOR_TEST, client.op("scissor"), 0, 0, 0, 0,
+                     OP_PRESENT], reply=False)  # the composite's clear ignores the scissor
+    for cid, want in ((cleared, [0, 0, 0, 0]), (kept, [0, 255, 0, 255])):
+        reply, blobs = client.send([OP_SELECT, cid, OP_READ_CANVAS])
+        assert list(blobs[reply["r"]["px"]]) == want
+    reply, _ = client.send([OP_SELECT, cleared, client.op("getError")])
+    assert reply["r"] == E.NO_ERROR
 
 
 def test_results_are_encoded_by_type(client: Client):

@@ -149,6 +149,20 @@ def test_present_clears_unless_preserved():
     assert list(gl2.readPixels(0, 0, 1, 1, gl2.RGBA, gl2.UNSIGNED_BYTE)[0, 0]) == [255, 0, 0, 255]
 
 
+def test_an_image_source_read_sees_the_drawing_buffer_after_a_present():
+    # drawImage/texImage2D/toDataURL of the canvas read the drawing buffer: cleared once
+    # presented without preserveDrawingBuffer (as conformance
+    # context-attribute-preserve-drawing-buffer.html expects), while to_array shows the frame
+    c = Canvas(2, 1)
+    gl = c.getContext("webgl", {"alpha": False}, renderer=RecordingRenderer())
+    gl.clearColor(1, 0, 0, 1)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    assert c.source_array().tolist() == [[[255, 0, 0, 255]] * 2]
+    c.present()
+    assert c.source_array().tolist() == [[[0, 0, 0, 255]] * 2]  # alpha: false reads opaque
+    assert c.to_array().tolist() == [[[255, 0, 0, 255]] * 2]
+
+
 def test_get_error_flags(gl):
     assert gl.getError() == gl.NO_ERROR
     gl.enable(0x1234)  # INVALID_ENUM

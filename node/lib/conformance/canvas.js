@@ -103,6 +103,7 @@ function installCanvas(window, reasons) {
     if (current.kind === '2d') return current.context[PIXELS]();
     return webglPixels(current.context);
   };
+  return { webglContexts: () => webglContexts.slice() };
 }
 
 // The WebGL drawing buffer, top-down RGBA (readPixels is bottom-up), read with the default

@@ -15,6 +15,7 @@ const { JSDOM, ResourceLoader, VirtualConsole } = require('jsdom');
 const { installCanvas } = require('./canvas.js');
 const { installImages } = require('./images.js');
 const { installWorkers } = require('./worker.js');
+const { installCompositing } = require('./compositing.js');
 const { bridgePackage } = require('./webgl.js');
 
 const WEBGL_CLASSES = ['WebGLRenderingContext', 'WebGLBuffer', 'WebGLFramebuffer',
@@ -87,11 +88,13 @@ class LocalResourceLoader extends ResourceLoader {
 }
 
 // What every window of the page (the page and its frames) gets before its scripts run.
-function installWindow(window, reasons, log) {
+// `report(error)` records an exception a frame callback threw.
+function installWindow(window, reasons, log, report) {
   installPostMessage(window);
   installClosureLoader(window, log);
   installWebGLClasses(window);
-  installCanvas(window, reasons);
+  const { webglContexts } = installCanvas(window, reasons);
+  installCompositing(window, webglContexts, report);
   installImages(window);
   installWorkers(window);
 }
@@ -131,11 +134,12 @@ function runPage(root, page, done, { log = () => {}, progress = () => {} } = {})
   };
 
   const virtualConsole = new VirtualConsole();
-  virtualConsole.on('jsdomError', (error) => {
+  const report = (error) => {
     const text = describeError(error, root);
     log(`error: ${text}`);
     if (!result.error) result.error = text;
-  });
+  };
+  virtualConsole.on('jsdomError', report);
   for (const level of ['log', 'info', 'warn', 'error']) {
     virtualConsole.on(level, (...args) => log(`${level}: ${args.join(' ')}`));
   }
@@ -160,7 +164,7 @@ function runPage(root, page, done, { log = () => {}, progress = () => {} } = {})
   const dom = new JSDOM(html, {
     url: `${pathToFileURL(file).href}?webglVersion=1&quiet=1`,
     runScripts: 'dangerously',
-    resources: new LocalResourceLoader((frameWindow) => installWindow(frameWindow, reasons, log)),
+    resources: new LocalResourceLoader((frameWindow) => installWindow(frameWindow, reasons, log, report)),
     pretendToBeVisual: true,
     includeNodeLocations: true, // inline scripts' errors then carry the HTML file's line numbers
     virtualConsole,
@@ -187,7 +191,7 @@ function runPage(root, page, done, { log = () => {}, progress = () => {} } = {})
         if (loadSeen) event.stopImmediatePropagation();
         loadSeen = true;
       }, { capture: true });
-      installWindow(window, reasons, log);
+      installWindow(window, reasons, log, report);
     },
   });
   return { finish, window: dom.window };
