@@ -96,3 +96,22 @@ test('a setTimeout(f, 0) loop is clamped to 4 ms after 5 nested rounds (HTML tim
   assert.deepEqual(Array.from(page.window.times).slice(5), [1000010]);
   page.close();
 });
+
+test('each frame step ends by presenting the WebGL canvases in the document, after the callbacks', async () => {
+  const adapter = new RecordingAdapter();
+  const page = new Page({ adapter, log: () => {} });
+  await page.load(writePage(`<canvas id="shown"></canvas><script>
+    var shown = document.getElementById('shown').getContext('webgl');
+    var detached = document.createElement('canvas').getContext('webgl');
+    var presentsSeen = [];
+    requestAnimationFrame(function () { presentsSeen.push(window.presentsSoFar()); });
+  </script>`));
+  page.window.presentsSoFar = () => adapter.presents.length;
+  assert.equal(adapter.presents.length, 0); // loading is no frame
+  await page.step(16);
+  assert.deepEqual(Array.from(page.window.presentsSeen), [0]); // the callback ran first
+  assert.deepEqual(adapter.presents, [page.window.shown]); // the detached canvas is never painted
+  await page.step(16);
+  assert.equal(adapter.presents.length, 2);
+  page.close();
+});

@@ -22,6 +22,7 @@ class RecordingAdapter {
   constructor() {
     this.created = [];
     this.resizes = [];
+    this.presents = [];
   }
   createContext(canvas, width, height, attributes) {
     const gl = { canvas, width, height, attributes, destroy() {} };
@@ -29,6 +30,7 @@ class RecordingAdapter {
     return gl;
   }
   resize(gl, width, height) { this.resizes.push([gl, width, height]); }
+  present(gl) { this.presents.push(gl); }
   readDrawingBuffer() { return { width: 1, height: 1, data: new Uint8Array(4) }; }
   attachPixelSource(proto, pixelsOf) { GLAdapter.prototype.attachPixelSource.call(this, proto, pixelsOf); }
   decodeImage(bytes) {

@@ -4,6 +4,7 @@
 //  * createContext(canvas, w, h, attrs): a WebGLRenderingContext whose gl.canvas is `canvas`;
 //  * resize(gl, w, h): gl.resize (headless-gl's STACKGL_resize_drawingbuffer);
 //  * readDrawingBuffer(gl): {width, height, data} of the default framebuffer, rows top-down;
+//  * present(gl): the canvas composited at the end of a frame (Symbol.for('pywebgl.present'));
 //  * attachPixelSource(proto, pixelsOf): makes elements TexImageSources for texImage2D;
 //  * decodeImage(bytes, url): {width, height, data: RGBA top-down, straight alpha} by Pillow.
 
@@ -14,6 +15,7 @@ const { encodePNG: pngBytes } = require('./png');
 const PACKAGE_DIR = path.resolve(__dirname, '..', '..');
 const REPO_ROOT = path.resolve(PACKAGE_DIR, '..');
 const PIXELS = Symbol.for('pywebgl.pixels');
+const PRESENT = Symbol.for('pywebgl.present');
 
 let packageModule; // undefined: not loaded yet; null: not available
 
@@ -87,6 +89,12 @@ class GLAdapter {
       data.set(bottomUp.subarray((height - 1 - y) * stride, (height - y) * stride), y * stride);
     }
     return { width, height, data };
+  }
+
+  // The window composited the canvas (after a frame's callbacks; WebGL 1.0 section 2.2).
+  present(gl) {
+    const present = gl[PRESENT];
+    if (typeof present === 'function') present.call(gl);
   }
 
   encodePNG(gl) {

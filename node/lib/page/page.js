@@ -154,8 +154,14 @@ class Page {
     }
   }
 
+  // One frame (HTML "update the rendering"): timers and animation callbacks, then the paint,
+  // which presents every WebGL canvas in the document (WebGL 1.0 section 2.2: without
+  // preserveDrawingBuffer, which the harness forces on, the drawing buffer is then cleared).
   async step(dt) {
     this.scheduler.step(dt);
+    for (const { canvas, gl } of this.contexts) {
+      if (gl && canvas.isConnected !== false) this.guard(() => this.adapter.present(gl));
+    }
     await this.settle();
   }
 
