@@ -19,6 +19,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from pywebgl import Canvas  # noqa: E402
 from pywebgl.pipeline import compiled as compiled_kernels  # noqa: E402
 from pywebgl.pipeline.software_renderer import SoftwareRenderer  # noqa: E402
+from tests.gl_programs import build_program  # noqa: E402
 
 VS = """
 attribute vec2 aPosition; attribute vec2 aOffset; attribute vec4 aColor;
@@ -33,16 +34,7 @@ def context(size: int, compiled: bool):
     canvas = Canvas(size, size)
     gl = canvas.getContext("webgl", {"antialias": False, "preserveDrawingBuffer": True},
                            renderer=SoftwareRenderer(defer=True, compiled=compiled))
-    prog = gl.createProgram()
-    for kind, src in ((gl.VERTEX_SHADER, VS), (gl.FRAGMENT_SHADER, FS)):
-        sh = gl.createShader(kind)
-        gl.shaderSource(sh, src)
-        gl.compileShader(sh)
-        gl.attachShader(prog, sh)
-    for loc, name in enumerate(("aPosition", "aOffset", "aColor")):
-        gl.bindAttribLocation(prog, loc, name)
-    gl.linkProgram(prog)
-    gl.useProgram(prog)
+    build_program(gl, VS, FS, attributes=("aPosition", "aOffset", "aColor"))
     return gl
 
 

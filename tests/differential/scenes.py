@@ -16,6 +16,8 @@ from typing import Any
 
 import numpy as np
 
+from tests.gl_programs import build_program
+
 from .harness import Img
 
 ATTRS = {"antialias": False, "preserveDrawingBuffer": True}
@@ -57,15 +59,8 @@ void main() { gl_FragColor = v_col; }
 
 
 def program(gl: Any, vs: str, fs: str) -> Any:
-    p = gl.createProgram()
-    for kind, src in ((gl.VERTEX_SHADER, vs), (gl.FRAGMENT_SHADER, fs)):
-        s = gl.createShader(kind)
-        gl.shaderSource(s, src)
-        gl.compileShader(s)
-        gl.attachShader(p, s)
-    gl.linkProgram(p)
-    gl.useProgram(p)
-    return p
+    # recorded for Chromium: no status queries (they would change the oracle's digest)
+    return build_program(gl, vs, fs, check=False)
 
 
 def attrib(gl: Any, prog: Any, name: str, data: Any, size: int) -> None:

@@ -22,6 +22,7 @@ import numpy as np
 
 from tests.differential import compare as C
 from tests.differential.harness import Recorder, Run
+from tests.gl_programs import build_program
 
 DATA = Path(__file__).resolve().parent / "data" / "vertex_arrays_chromium.npz"
 EXTENSION_SHIM_JS = (
@@ -57,17 +58,8 @@ class Ext:
 
 
 def _program(gl: Any, vs: str, fs: str, names: list[str]) -> Any:
-    prog = gl.createProgram()
-    for kind, src in ((gl.VERTEX_SHADER, vs), (gl.FRAGMENT_SHADER, fs)):
-        sh = gl.createShader(kind)
-        gl.shaderSource(sh, src)
-        gl.compileShader(sh)
-        gl.attachShader(prog, sh)
-    for loc, name in enumerate(names):
-        gl.bindAttribLocation(prog, loc, name)
-    gl.linkProgram(prog)
-    gl.useProgram(prog)
-    return prog
+    # recorded for Chromium: no status queries (they would change the oracle's digest)
+    return build_program(gl, vs, fs, attributes=names, check=False)
 
 
 def _array(gl: Any, loc: int, values: Any, size: int) -> Any:

@@ -15,6 +15,7 @@ import numpy as np
 
 from pywebgl import Canvas
 from pywebgl.pipeline.software_renderer import SoftwareRenderer
+from tests.gl_programs import build_program
 
 PATHS = ("compiled", "numpy", "layered")
 
@@ -37,16 +38,7 @@ def context(path: str, w: int = 32, h: int = 32, fs: str = FS, **attrs: Any) -> 
     the clip-space position)."""
     a = {"antialias": False, "preserveDrawingBuffer": True, **attrs}
     gl = Canvas(w, h).getContext("webgl", a, renderer=renderer(path))
-    prog = gl.createProgram()
-    for kind, src in ((gl.VERTEX_SHADER, VS), (gl.FRAGMENT_SHADER, fs)):
-        s = gl.createShader(kind)
-        gl.shaderSource(s, src)
-        gl.compileShader(s)
-        assert gl.getShaderParameter(s, gl.COMPILE_STATUS), gl.getShaderInfoLog(s)
-        gl.attachShader(prog, s)
-    gl.bindAttribLocation(prog, 0, "a_pos")
-    gl.linkProgram(prog)
-    gl.useProgram(prog)
+    prog = build_program(gl, VS, fs, attributes=["a_pos"])
     gl.enableVertexAttribArray(0)
     gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer())
     gl.test_color = gl.getUniformLocation(prog, "u_color")

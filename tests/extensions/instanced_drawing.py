@@ -9,6 +9,7 @@ import numpy as np
 from pywebgl import Canvas
 from pywebgl.pipeline import compiled as compiled_kernels
 from pywebgl.pipeline.software_renderer import SoftwareRenderer
+from tests.gl_programs import build_program
 
 # Which renderer paths exist here: the Numba kernels only when Numba is installed.
 PATHS = [False, True] if compiled_kernels.available() else [False]
@@ -43,20 +44,8 @@ def context(width: int = 32, height: int = 32, *, compiled: bool = False, **attr
 
 def program(gl, vs: str = OFFSET_VS, fs: str = COLOR_FS, locations=None):
     """Compile, bind attribute locations, link and use; asserts the link succeeded."""
-    prog = gl.createProgram()
-    for kind, src in ((gl.VERTEX_SHADER, vs), (gl.FRAGMENT_SHADER, fs)):
-        sh = gl.createShader(kind)
-        gl.shaderSource(sh, src)
-        gl.compileShader(sh)
-        assert gl.getShaderParameter(sh, gl.COMPILE_STATUS), gl.getShaderInfoLog(sh)
-        gl.attachShader(prog, sh)
     names = {"aPosition": POSITION, "aOffset": OFFSET, "aColor": COLOR}
-    for name, loc in (locations or names).items():
-        gl.bindAttribLocation(prog, loc, name)
-    gl.linkProgram(prog)
-    assert gl.getProgramParameter(prog, gl.LINK_STATUS), gl.getProgramInfoLog(prog)
-    gl.useProgram(prog)
-    return prog
+    return build_program(gl, vs, fs, attributes=locations or names)
 
 
 def array(gl, loc: int, values, size: int, target=None):

@@ -8,6 +8,7 @@ import numpy as np
 
 from pywebgl import Canvas
 from pywebgl.pipeline.software_renderer import SoftwareRenderer
+from tests.gl_programs import build_program
 
 QUAD_VS = """attribute vec4 p;
 uniform float z;
@@ -23,22 +24,8 @@ def context(size: int = 8, compiled: bool | None = None, **attrs):
 
 
 def program(gl, fs: str, vs: str = QUAD_VS):
-    """A linked program in use; asserts both shaders compile and the link succeeds."""
-    shaders = []
-    for kind, src in ((gl.VERTEX_SHADER, vs), (gl.FRAGMENT_SHADER, fs)):
-        sh = gl.createShader(kind)
-        gl.shaderSource(sh, src)
-        gl.compileShader(sh)
-        assert gl.getShaderParameter(sh, gl.COMPILE_STATUS), gl.getShaderInfoLog(sh)
-        shaders.append(sh)
-    pr = gl.createProgram()
-    for sh in shaders:
-        gl.attachShader(pr, sh)
-    gl.bindAttribLocation(pr, 0, "p")
-    gl.linkProgram(pr)
-    assert gl.getProgramParameter(pr, gl.LINK_STATUS), gl.getProgramInfoLog(pr)
-    gl.useProgram(pr)
-    return pr
+    """A linked program in use (attribute 0 is ``p``); asserts compile and link status."""
+    return build_program(gl, vs, fs, attributes=["p"])
 
 
 def compiles(gl, fs: str) -> tuple[bool, str]:

@@ -9,6 +9,7 @@ import pytest
 
 from pywebgl import Canvas
 from pywebgl.webgl.compressed import bptc
+from tests.gl_programs import build_program
 
 BC7_WEIGHTS4 = [0, 4, 9, 13, 17, 21, 26, 30, 34, 38, 43, 47, 51, 55, 60, 64]
 BC7_WEIGHTS2 = [0, 21, 43, 64]
@@ -297,14 +298,7 @@ FS = ("precision mediump float; uniform sampler2D t; varying vec2 uv; "
 
 def draw_texture(gl) -> np.ndarray:
     """Draw the bound TEXTURE_2D over the 4x4 canvas with NEAREST filtering; its pixels."""
-    p = gl.createProgram()
-    for kind, src in ((gl.VERTEX_SHADER, VS), (gl.FRAGMENT_SHADER, FS)):
-        s = gl.createShader(kind)
-        gl.shaderSource(s, src)
-        gl.compileShader(s)
-        gl.attachShader(p, s)
-    gl.linkProgram(p)
-    gl.useProgram(p)
+    build_program(gl, VS, FS)
     gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer())
     gl.bufferData(gl.ARRAY_BUFFER, np.array([-1, -1, 1, -1, -1, 1, 1, 1], np.float32),
                   gl.STATIC_DRAW)  # fmt: skip

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pywebgl.webgl import Canvas
 from pywebgl.webgl import enums as E
+from tests.gl_programs import build_program
 
 COMPLETION_STATUS_KHR = 0x91B1
 VS = "attribute vec4 p; void main() { gl_Position = p; }"
@@ -12,16 +13,9 @@ FS = "void main() { gl_FragColor = vec4(1.0); }"
 
 
 def program(gl):
-    p = gl.createProgram()
-    shaders = []
-    for kind, src in ((gl.VERTEX_SHADER, VS), (gl.FRAGMENT_SHADER, FS)):
-        sh = gl.createShader(kind)
-        gl.shaderSource(sh, src)
-        gl.compileShader(sh)
-        gl.attachShader(p, sh)
-        shaders.append(sh)
-    gl.linkProgram(p)
-    return p, shaders
+    """A linked program (not in use) and its vertex and fragment shader."""
+    p = build_program(gl, VS, FS, use=False)
+    return p, gl.getAttachedShaders(p)
 
 
 def test_status_is_an_unknown_pname_until_enabled():

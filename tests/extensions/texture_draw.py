@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from pywebgl import Canvas
+from tests.gl_programs import build_program
 
 VERTEX = """
 attribute vec2 pos;
@@ -29,18 +30,7 @@ def context(width: int = 4, height: int = 4):
 
 
 def program(gl, fragment: str = SAMPLE_FRAGMENT, vertex: str = VERTEX):
-    prog = gl.createProgram()
-    for kind, src in ((gl.VERTEX_SHADER, vertex), (gl.FRAGMENT_SHADER, fragment)):
-        sh = gl.createShader(kind)
-        gl.shaderSource(sh, src)
-        gl.compileShader(sh)
-        assert gl.getShaderParameter(sh, gl.COMPILE_STATUS), gl.getShaderInfoLog(sh)
-        gl.attachShader(prog, sh)
-    gl.bindAttribLocation(prog, 0, "pos")
-    gl.linkProgram(prog)
-    assert gl.getProgramParameter(prog, gl.LINK_STATUS), gl.getProgramInfoLog(prog)
-    gl.useProgram(prog)
-    return prog
+    return build_program(gl, vertex, fragment, attributes=["pos"])
 
 
 def draw_quad(gl, prog, scale=(1, 1, 1, 1), offset=(0, 0, 0, 0)) -> np.ndarray:
