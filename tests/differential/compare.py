@@ -6,8 +6,12 @@ import hashlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from .scenes import Spec
 
 DATA = Path(__file__).resolve().parent / "data"
 ORACLE = DATA / "oracle.npz"
@@ -97,3 +101,42 @@ def save_oracle(entries: dict[str, dict], path: Path = ORACLE) -> None:
         for i, a in enumerate(e["outputs"]):
             arrays[f"{name}/{i}"] = a
     np.savez_compressed(path, __meta__=np.array(json.dumps(meta)), **arrays)
+
+
+def scene_params(scenes: dict[str, Spec]) -> list[Any]:
+    """pytest params, one per scene; a scene with an ``xfail`` reason is a strict xfail."""
+    import pytest
+
+    out = []
+    for name, spec in scenes.items():
+        marks = [pytest.mark.xfail(strict=True, reason=spec.xfail)] if spec.xfail else []
+        out.append(pytest.param(name, marks=marks, id=name))
+    return out
+
+
+def assert_matches_oracle(name: str, spec: Spec, entry: dict | None, rerecord: str) -> None:
+    """Run scene ``spec`` on pywebgl and hold its outputs against its stored oracle ``entry``
+    under the scene's rule; ``rerecord`` is the command that re-records the oracle."""
+    from .harness import run_pywebgl
+
+    assert entry is not None, f"no oracle for {name}: run {rerecord} {name}"
+    ours, program = run_pywebgl(spec.fn, spec.w, spec.h, spec.attrs, spec.composite)
+    # the recorded call stream must be the one the oracle was made from (guards stale data)
+    assert program_digest(program) == entry["digest"], (
+        f"scene {name} changed since its oracle was recorded: {rerecord} {name}"
+    )
+    assert not entry["messages"], f"the browser reported: {entry['messages']}"
+    verdict = compare(ours.outputs, entry["outputs"], spec.tol, spec.frac)
+    assert verdict.ok, f"{name} ({spec.note}): {verdict.text}"
+
+
+def load_pixels(path: Path) -> dict[int, np.ndarray]:
+    """Recorded browser pixels per texture format (keys stored as hex strings)."""
+    with np.load(path) as z:
+        return {int(k, 16): z[k] for k in z.files}
+
+
+def save_pixels(pixels: dict[int, np.ndarray], path: Path) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(path, **{hex(k): v for k, v in pixels.items()})
+    print(f"recorded {len(pixels)} formats into {path}")

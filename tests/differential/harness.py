@@ -27,8 +27,11 @@ from __future__ import annotations
 import base64
 import json
 import math
-from collections.abc import Callable
+import os
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -292,25 +295,53 @@ CHROMIUM_ARGS = [
 ]  # fmt: skip
 
 
+def skip_unless_live_browser() -> None:
+    """Skip the calling test unless the opt-in live Chromium check can run: it is asked for
+    (``PYWEBGL_BROWSER_DIFF=1``), chromium is installed and Playwright's package imports."""
+    import pytest
+
+    if os.environ.get("PYWEBGL_BROWSER_DIFF") != "1":
+        pytest.skip("live browser check is opt-in: set PYWEBGL_BROWSER_DIFF=1")
+    if not Path(CHROMIUM).exists():
+        pytest.skip(f"needs chromium at {CHROMIUM}")
+    pytest.importorskip("playwright.sync_api")
+
+
+@contextmanager
+def chromium_page() -> Iterator[Any]:
+    """A blank page of headless Chromium on ANGLE/SwiftShader (Playwright, never installed)."""
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
+        try:
+            yield browser.new_page()
+        finally:
+            browser.close()
+
+
 class Browser:
     """One Chromium page running ``REPLAYER_JS`` (context manager)."""
 
     def __enter__(self) -> Browser:
-        from playwright.sync_api import sync_playwright
-
-        self._pw = sync_playwright().start()
-        self._browser = self._pw.chromium.launch(
-            executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True
-        )
-        self.page = self._browser.new_page()
+        self._session = chromium_page()
+        self.page = self._session.__enter__()
         self.page.set_content("<html><body></body></html>")
         self.page.add_script_tag(content=REPLAYER_JS)
         self.page.wait_for_function("window.ready === true")
         return self
 
     def __exit__(self, *exc: Any) -> None:
-        self._browser.close()
-        self._pw.stop()
+        self._session.__exit__(*exc)
+
+    def reproduce(self, name: str, spec: Any, stored: list[np.ndarray]) -> None:
+        """Assert that replaying scene ``spec`` (a ``scenes.Spec``) here gives exactly the
+        ``stored`` oracle outputs."""
+        ours, program = run_pywebgl(spec.fn, spec.w, spec.h, spec.attrs, spec.composite)
+        theirs = self.run(program, ours.outputs)
+        assert len(theirs.outputs) == len(stored)
+        for i, (a, b) in enumerate(zip(theirs.outputs, stored, strict=True)):
+            assert np.array_equal(a, b), f"{name}: browser output {i} changed; re-record"
 
     def run(self, program: dict, like: list[np.ndarray]) -> Run:
         """Replay ``program``; decode each output with the dtype/shape of pywebgl's ``like``."""

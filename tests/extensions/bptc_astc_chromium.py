@@ -15,11 +15,10 @@ from pathlib import Path
 import numpy as np
 
 from pywebgl.webgl.compressed import astc, bptc
+from tests.differential.compare import load_pixels, save_pixels
+from tests.differential.harness import chromium_page
 
 DATA = Path(__file__).parent / "data" / "bptc_astc_chromium.npz"
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--headless=new", "--no-sandbox", "--use-angle=swiftshader",
-                 "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist"]  # fmt: skip
 
 
 def cases() -> dict[int, tuple[str, int, int, int]]:
@@ -76,12 +75,8 @@ _PAGE_JS = r"""
 
 def chromium_pixels() -> dict[int, np.ndarray]:
     """Draw every case in headless Chromium: {format: uint8 (h, w, 4), row 0 = texture row 0}."""
-    from playwright.sync_api import sync_playwright
-
     out = {}
-    with sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-        page = browser.new_page()
+    with chromium_page() as page:
         for fmt, (ext, bw, bh, count) in cases().items():
             b64 = base64.b64encode(blocks(fmt).tobytes()).decode()
             reply = page.evaluate(_PAGE_JS, [ext, fmt, bw * count, bh, b64])
@@ -89,20 +84,15 @@ def chromium_pixels() -> dict[int, np.ndarray]:
                 raise RuntimeError(f"{hex(fmt)}: {reply}")
             px = np.frombuffer(base64.b64decode(reply), np.uint8)
             out[fmt] = px.reshape(bh, bw * count, 4).copy()
-        browser.close()
     return out
 
 
 def load() -> dict[int, np.ndarray]:
-    with np.load(DATA) as z:
-        return {int(k, 16): z[k] for k in z.files}
+    return load_pixels(DATA)
 
 
 def main() -> None:
-    pixels = chromium_pixels()
-    DATA.parent.mkdir(exist_ok=True)
-    np.savez_compressed(DATA, **{hex(k): v for k, v in pixels.items()})
-    print(f"recorded {len(pixels)} formats into {DATA}")
+    save_pixels(chromium_pixels(), DATA)
 
 
 if __name__ == "__main__":

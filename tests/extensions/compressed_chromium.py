@@ -15,6 +15,8 @@ from pathlib import Path
 import numpy as np
 
 from pywebgl.webgl import compressed as C
+from tests.differential.compare import load_pixels, save_pixels
+from tests.differential.harness import chromium_page
 
 from .texture_draw import SAMPLE_FRAGMENT, VERTEX
 
@@ -22,9 +24,6 @@ SIZE = 32
 SEED = 20261225
 DATA = Path(__file__).parent / "data" / "compressed_chromium.npz"
 EXTENSIONS = sorted({f.extension for f in C.FORMATS.values()})
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--headless=new", "--no-sandbox", "--use-angle=swiftshader",
-                 "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist"]  # fmt: skip
 
 
 def formats() -> list[int]:
@@ -82,12 +81,8 @@ _PAGE_JS = r"""
 
 def chromium_pixels() -> dict[int, np.ndarray]:
     """Draw every format in headless Chromium: {format: uint8 (SIZE, SIZE, 4), row 0 bottom}."""
-    from playwright.sync_api import sync_playwright
-
     out = {}
-    with sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-        page = browser.new_page()
+    with chromium_page() as page:
         for fmt in formats():
             scale, offset = scale_offset(fmt)
             b64 = base64.b64encode(blocks(fmt).tobytes()).decode()
@@ -97,20 +92,15 @@ def chromium_pixels() -> dict[int, np.ndarray]:
                 raise RuntimeError(f"{C.FORMATS[fmt].name}: {reply}")
             px = np.frombuffer(base64.b64decode(reply), np.uint8)
             out[fmt] = px.reshape(SIZE, SIZE, 4).copy()
-        browser.close()
     return out
 
 
 def load() -> dict[int, np.ndarray]:
-    with np.load(DATA) as z:
-        return {int(k, 16): z[k] for k in z.files}
+    return load_pixels(DATA)
 
 
 def main() -> None:
-    pixels = chromium_pixels()
-    DATA.parent.mkdir(exist_ok=True)
-    np.savez_compressed(DATA, **{hex(k): v for k, v in pixels.items()})
-    print(f"recorded {len(pixels)} formats into {DATA}")
+    save_pixels(chromium_pixels(), DATA)
 
 
 if __name__ == "__main__":

@@ -5,15 +5,13 @@ shows it."""
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from pywebgl.webgl.compressed import astc, bptc
+from tests.differential.harness import skip_unless_live_browser
 
-from .bptc_astc_chromium import CHROMIUM, blocks, cases, chromium_pixels, load
+from .bptc_astc_chromium import blocks, cases, chromium_pixels, load
 
 MAGENTA = [255, 0, 255, 255]
 
@@ -62,11 +60,7 @@ def test_astc_random_blocks_match_chromium_in_every_footprint(srgb):
 
 
 def test_stored_pixels_are_what_chromium_draws():
-    if os.environ.get("PYWEBGL_BROWSER_DIFF") != "1":
-        pytest.skip("live browser check is opt-in: set PYWEBGL_BROWSER_DIFF=1")
-    if not Path(CHROMIUM).exists():
-        pytest.skip(f"needs chromium at {CHROMIUM}")
-    pytest.importorskip("playwright.sync_api")
+    skip_unless_live_browser()
     live, stored = chromium_pixels(), load()
     assert sorted(live) == sorted(stored) == sorted(cases())
     for fmt, px in live.items():

@@ -11,17 +11,14 @@ Chromium draws."""
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from pywebgl.webgl import compressed as C
 from pywebgl.webgl.compressed import etc
+from tests.differential.harness import skip_unless_live_browser
 
 from .compressed_chromium import (
-    CHROMIUM,
     EXTENSIONS,
     SIZE,
     blocks,
@@ -72,11 +69,7 @@ def test_pixels_match_chromium(fmt):
 
 
 def test_stored_pixels_are_what_chromium_draws():
-    if os.environ.get("PYWEBGL_BROWSER_DIFF") != "1":
-        pytest.skip("live browser check is opt-in: set PYWEBGL_BROWSER_DIFF=1")
-    if not Path(CHROMIUM).exists():
-        pytest.skip(f"needs chromium at {CHROMIUM}")
-    pytest.importorskip("playwright.sync_api")
+    skip_unless_live_browser()
     live, stored = chromium_pixels(), load()
     assert sorted(live) == sorted(stored)
     for fmt, px in live.items():

@@ -10,44 +10,25 @@ a scene: ``python3 -m tests.extensions.record_fixed_function [NAME ...]``.
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
 
 from pywebgl import Canvas
-from tests.differential.compare import compare, load_oracle, program_digest
-from tests.differential.harness import CHROMIUM, run_pywebgl
+from tests.differential.compare import assert_matches_oracle, load_oracle, scene_params
+from tests.differential.harness import Browser, skip_unless_live_browser
 from tests.extensions.drawing import renderer
 from tests.extensions.fixed_function_scenes import SCENES
 from tests.extensions.record_fixed_function import ORACLE as ORACLE_PATH
 
 ORACLE = load_oracle(ORACLE_PATH)
+RERECORD = "python3 -m tests.extensions.record_fixed_function"
 
 
-def _params() -> list[Any]:
-    out = []
-    for name, spec in SCENES.items():
-        marks = [pytest.mark.xfail(strict=True, reason=spec.xfail)] if spec.xfail else []
-        out.append(pytest.param(name, marks=marks, id=name))
-    return out
-
-
-@pytest.mark.parametrize("name", _params())
+@pytest.mark.parametrize("name", scene_params(SCENES))
 def test_scene_matches_chromium(name: str) -> None:
-    spec = SCENES[name]
-    entry = ORACLE.get(name)
-    assert entry is not None, f"no oracle: python3 -m tests.extensions.record_fixed_function {name}"
-    ours, program = run_pywebgl(spec.fn, spec.w, spec.h, spec.attrs, spec.composite)
-    assert program_digest(program) == entry["digest"], (
-        f"scene {name} changed since its oracle was recorded: "
-        f"python3 -m tests.extensions.record_fixed_function {name}"
-    )
-    assert not entry["messages"], f"the browser reported: {entry['messages']}"
-    verdict = compare(ours.outputs, entry["outputs"], spec.tol, spec.frac)
-    assert verdict.ok, f"{name} ({spec.note}): {verdict.text}"
+    assert_matches_oracle(name, SCENES[name], ORACLE.get(name), RERECORD)
 
 
 def test_oracle_holds_drawn_images() -> None:
@@ -79,23 +60,11 @@ def test_scene_is_identical_on_every_renderer_path(other: str, name: str) -> Non
 
 @pytest.fixture(scope="module")
 def live_browser() -> Any:
-    if os.environ.get("PYWEBGL_BROWSER_DIFF") != "1":
-        pytest.skip("live browser check is opt-in: set PYWEBGL_BROWSER_DIFF=1")
-    if not Path(CHROMIUM).exists():
-        pytest.skip(f"needs chromium at {CHROMIUM}")
-    pytest.importorskip("playwright.sync_api")
-    from tests.differential.harness import Browser
-
+    skip_unless_live_browser()
     with Browser() as browser:
         yield browser
 
 
 @pytest.mark.parametrize("name", list(SCENES))
 def test_oracle_reproduces_in_browser(live_browser: Any, name: str) -> None:
-    spec = SCENES[name]
-    ours, program = run_pywebgl(spec.fn, spec.w, spec.h, spec.attrs, spec.composite)
-    theirs = live_browser.run(program, ours.outputs)
-    stored = ORACLE[name]["outputs"]
-    assert len(theirs.outputs) == len(stored)
-    for i, (a, b) in enumerate(zip(theirs.outputs, stored, strict=True)):
-        assert np.array_equal(a, b), f"{name}: browser output {i} changed; re-record"
+    live_browser.reproduce(name, SCENES[name], ORACLE[name]["outputs"])

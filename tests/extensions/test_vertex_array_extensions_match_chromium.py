@@ -6,14 +6,11 @@ every getError, the final frame).  All three scenes are identical to Chromium's 
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from tests.differential.compare import compare, program_digest
-from tests.differential.harness import CHROMIUM
+from tests.differential.harness import Browser, skip_unless_live_browser
 
 from .chromium_vertex_arrays import EXTENSION_SHIM_JS, SCENES, load, run_pywebgl
 from .instanced_drawing import PATHS
@@ -46,12 +43,7 @@ def test_oracle_holds_drawn_frames():
 
 @pytest.mark.parametrize("name", list(SCENES))
 def test_oracle_reproduces_in_browser(name):
-    if os.environ.get("PYWEBGL_BROWSER_DIFF") != "1":
-        pytest.skip("live browser check is opt-in: set PYWEBGL_BROWSER_DIFF=1")
-    if not Path(CHROMIUM).exists():
-        pytest.skip(f"needs chromium at {CHROMIUM}")
-    pytest.importorskip("playwright.sync_api")
-    from tests.differential.harness import Browser
+    skip_unless_live_browser()
 
     ours, program = run_pywebgl(SCENES[name])
     with Browser() as browser:
