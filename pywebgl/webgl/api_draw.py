@@ -131,12 +131,8 @@ class DrawAPI:
         nothing, None after recording an error.  ``state``: ``_draw_state``'s result, when
         the caller (a multi-draw) checked it already."""
         md, fi, n, inst = V.to_int(mode), V.to_int(first), V.to_int(count), V.to_int(primcount)
-        if instanced:
-            state = self._instanced_state(fn, inst, state)
-            if state is None:
-                return None
-        if md not in V.DRAW_MODES:
-            self._error(E.INVALID_ENUM, f"{fn}: mode")
+        ok, state = self._check_draw_start(fn, md, inst, instanced, state)
+        if not ok:
             return None
         if fi < 0 or n < 0 or inst < 0:
             self._error(E.INVALID_VALUE, f"{fn}: negative first/count/primcount")
@@ -161,12 +157,8 @@ class DrawAPI:
         """Validate a drawElements(Instanced), as ``_plan_arrays``."""
         md, n, ty = V.to_int(mode), V.to_int(count), V.to_int(type)
         off, inst = V.to_intptr(offset), V.to_int(primcount)
-        if instanced:
-            state = self._instanced_state(fn, inst, state)
-            if state is None:
-                return None
-        if md not in V.DRAW_MODES:
-            self._error(E.INVALID_ENUM, f"{fn}: mode")
+        ok, state = self._check_draw_start(fn, md, inst, instanced, state)
+        if not ok:
             return None
         if n < 0 or inst < 0:
             self._error(E.INVALID_VALUE, f"{fn}: negative count/primcount")
@@ -207,19 +199,26 @@ class DrawAPI:
             return None
         return _DrawPlan(prepared, md, n, 0, indices, inst)
 
-    def _instanced_state(self: Any, fn: str, primcount: int, state: tuple | None
-                         ) -> tuple | None:
-        """The instanced entry points check in Chromium's order: the WebGL layer's rendering
-        state first (program, framebuffer, stencil rule: ``_draw_state``), then primcount < 0
-        (INVALID_VALUE) before the mode and the other arguments."""
-        if state is None:
-            state = self._draw_state(fn)
+    def _check_draw_start(
+        self: Any, fn: str, mode: int, primcount: int, instanced: bool, state: tuple | None,
+    ) -> tuple[bool, tuple | None]:  # fmt: skip
+        """The checks every draw starts with, in Chromium's order: for the instanced entry
+        points the WebGL layer's rendering state (program, framebuffer, stencil rule:
+        ``_draw_state``) then primcount < 0 (INVALID_VALUE); then the mode (INVALID_ENUM),
+        before the other arguments.  ``(False, None)`` after recording an error, else
+        ``(True, state)`` with the state when it was checked."""
+        if instanced:
             if state is None:
-                return None
-        if primcount < 0:
-            self._error(E.INVALID_VALUE, f"{fn}: negative primcount")
-            return None
-        return state
+                state = self._draw_state(fn)
+                if state is None:
+                    return False, None
+            if primcount < 0:
+                self._error(E.INVALID_VALUE, f"{fn}: negative primcount")
+                return False, None
+        if mode not in V.DRAW_MODES:
+            self._error(E.INVALID_ENUM, f"{fn}: mode")
+            return False, None
+        return True, state
 
     def _zero_divisor_active(self: Any, prepared: tuple, fn: str) -> bool:
         """ANGLE_instanced_arrays: an instanced draw needs an attribute the program reads with
