@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from pywebgl.webgl.compressed.blocks import assemble, split
+
 __all__ = ["decode_bc7", "decode_bc6h_signed", "decode_bc6h_unsigned"]
 
 BLOCK_BYTES = 16
@@ -101,14 +103,6 @@ _BC7_MODES = (
 
 
 # -- bit access --------------------------------------------------------------------------------
-def _blocks(data: np.ndarray, width: int, height: int) -> tuple[np.ndarray, int, int]:
-    bw, bh = -(-width // 4), -(-height // 4)
-    raw = np.asarray(data, dtype=np.uint8).reshape(-1)[: bw * bh * BLOCK_BYTES]
-    if raw.size != bw * bh * BLOCK_BYTES:
-        raise ValueError(f"BPTC data for {width}x{height} needs {bw * bh * BLOCK_BYTES} bytes")
-    return raw.reshape(bw * bh, BLOCK_BYTES), bw, bh
-
-
 def _bits(blocks: np.ndarray) -> np.ndarray:
     """(n, 128) array of the blocks' bits, bit k = bit k % 8 of byte k // 8."""
     return np.unpackbits(blocks, axis=1, bitorder="little").astype(np.int64)
@@ -129,12 +123,6 @@ def _indices(bits: np.ndarray, start: int, width: int, anchors: np.ndarray) -> n
     got = np.take_along_axis(bits, pos.reshape(len(bits), -1), axis=1).reshape(pos.shape)
     got = np.where(k < counts[..., None], got, 0)
     return (got << k).sum(axis=2)
-
-
-def _to_image(texels: np.ndarray, bw: int, bh: int, width: int, height: int) -> np.ndarray:
-    """(n, 16, 4) texels of row-major blocks -> (height, width, 4)."""
-    img = texels.reshape(bh, bw, 4, 4, 4).transpose(0, 2, 1, 3, 4).reshape(bh * 4, bw * 4, 4)
-    return np.ascontiguousarray(img[:height, :width])
 
 
 # -- BC7 ---------------------------------------------------------------------------------------
@@ -208,7 +196,7 @@ def _bc7_mode(bits: np.ndarray, mode: int) -> np.ndarray:
 
 def decode_bc7(data: np.ndarray, width: int, height: int) -> np.ndarray:
     """Decode BC7 blocks to uint8 RGBA (height, width, 4)."""
-    blocks, bw, bh = _blocks(data, width, height)
+    blocks = split(data, width, height, BLOCK_BYTES)
     texels = np.zeros((len(blocks), 16, 4), dtype=np.int64)  # reserved mode: (0, 0, 0, 0)
     low = blocks[:, 0].astype(np.int64)
     mode = np.where(low == 0, 8, np.log2(np.maximum(low & -low, 1)).astype(np.int64))
@@ -217,7 +205,7 @@ def decode_bc7(data: np.ndarray, width: int, height: int) -> np.ndarray:
         sel = mode == m
         if sel.any():
             texels[sel] = _bc7_mode(bits[sel], m)
-    return _to_image(texels.astype(np.uint8), bw, bh, width, height)
+    return assemble(texels.astype(np.uint8), width, height)
 
 
 # -- BC6H --------------------------------------------------------------------------------------
@@ -333,7 +321,7 @@ def _bc6h_mode(bits: np.ndarray, mode: int, signed: bool) -> np.ndarray:
 
 
 def _decode_bc6h(data: np.ndarray, width: int, height: int, signed: bool) -> np.ndarray:
-    blocks, bw, bh = _blocks(data, width, height)
+    blocks = split(data, width, height, BLOCK_BYTES)
     low = blocks[:, 0].astype(np.int64)
     mode = np.where((low & 3) < 2, low & 3, low & 31)
     half = np.zeros((len(blocks), 16, 4), dtype=np.uint16)
@@ -344,7 +332,7 @@ def _decode_bc6h(data: np.ndarray, width: int, height: int, signed: bool) -> np.
         if sel.any():
             half[sel, :, :3] = (_bc6h_mode(bits[sel], m, signed) & 0xFFFF).astype(np.uint16)
     texels = half.view(np.float16).astype(np.float32)
-    return _to_image(texels, bw, bh, width, height)
+    return assemble(texels, width, height)
 
 
 def decode_bc6h_unsigned(data: np.ndarray, width: int, height: int) -> np.ndarray:
