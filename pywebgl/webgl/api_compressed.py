@@ -60,12 +60,18 @@ def _level_bytes(fmt: C.CompressedFormat, width: int, height: int) -> int:
 
 
 class CompressedTextureAPI:
-    def _compressed_format(self: Any, internalformat: int, fn: str) -> C.CompressedFormat | None:
+    def _compressed_target(self: Any, target: int, internalformat: int, fn: str
+                           ) -> tuple[int, Any, C.CompressedFormat] | None:  # fmt: skip
+        """The image target and its texture, then the format (INVALID_ENUM unless its
+        extension is enabled): the first checks of both compressed uploads, in this order."""
+        found = self._image_target(target, fn)
+        if found is None:
+            return None
         fmt = C.FORMATS.get(internalformat)
         if fmt is None or not self._extension_enabled(fmt.extension):
             self._error(E.INVALID_ENUM, f"{fn}: compressed format not enabled")
             return None
-        return fmt
+        return (*found, fmt)
 
     def compressedTexImage2D(self: Any, target: int, level: int, internalformat: int,
                              width: int, height: int, border: int, data: Any) -> None:  # fmt: skip
@@ -73,12 +79,11 @@ class CompressedTextureAPI:
         raw = _view_bytes(data, fn)
         lvl, ifmt = V.to_int(level), V.to_int(internalformat)
         w, h, b = V.to_int(width), V.to_int(height), V.to_int(border)
-        found = self._image_target(target, fn)
+        found = self._compressed_target(target, ifmt, fn)
         if found is None:
             return
-        t, tex = found
-        fmt = self._compressed_format(ifmt, fn)
-        if fmt is None or not self._check_level_size(t, lvl, w, h, fn):
+        t, tex, fmt = found
+        if not self._check_level_size(t, lvl, w, h, fn):
             return
         if b != 0:
             self._error(E.INVALID_VALUE, f"{fn}: border must be 0")
@@ -107,13 +112,10 @@ class CompressedTextureAPI:
         raw = _view_bytes(data, fn)
         lvl, x, y = V.to_int(level), V.to_int(xoffset), V.to_int(yoffset)
         w, h, f = V.to_int(width), V.to_int(height), V.to_int(format)
-        found = self._image_target(target, fn)
+        found = self._compressed_target(target, f, fn)
         if found is None:
             return
-        t, tex = found
-        fmt = self._compressed_format(f, fn)
-        if fmt is None:
-            return
+        t, tex, fmt = found
         if lvl < 0 or lvl > V.max_level(_max_size(t)):
             self._error(E.INVALID_VALUE, f"{fn}: level")
             return
