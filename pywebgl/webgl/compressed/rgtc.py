@@ -43,35 +43,31 @@ def _signed_channel(blocks: np.ndarray, offset: int) -> np.ndarray:
     return lookup(palette.astype(np.float32), bc3_alpha_indices(blocks, offset))
 
 
-def decode_bc4(data: np.ndarray, width: int, height: int) -> np.ndarray:
-    blocks = split(data, width, height, 8)
-    texels = np.zeros((blocks.shape[0], 16, 4), dtype=np.uint8)
-    texels[:, :, 0] = bc3_alpha(blocks, 0)
-    texels[:, :, 3] = 255
+def _decode(data: np.ndarray, width: int, height: int, channels: int, signed: bool
+            ) -> np.ndarray:  # fmt: skip
+    """BC4 (red) or BC5 (red then green, 8 bytes each) -> RGBA with blue 0 and alpha 1:
+    uint8 for the unsigned formats, float32 in [-1, 1] for the signed ones."""
+    blocks = split(data, width, height, 8 * channels)
+    dtype, one, channel = (np.float32, 1.0, _signed_channel) if signed else (
+        np.uint8, 255, bc3_alpha)  # fmt: skip
+    texels = np.zeros((blocks.shape[0], 16, 4), dtype=dtype)
+    for c in range(channels):
+        texels[:, :, c] = channel(blocks, 8 * c)
+    texels[:, :, 3] = one
     return assemble(texels, width, height)
+
+
+def decode_bc4(data: np.ndarray, width: int, height: int) -> np.ndarray:
+    return _decode(data, width, height, 1, signed=False)
 
 
 def decode_bc5(data: np.ndarray, width: int, height: int) -> np.ndarray:
-    blocks = split(data, width, height, 16)
-    texels = np.zeros((blocks.shape[0], 16, 4), dtype=np.uint8)
-    texels[:, :, 0] = bc3_alpha(blocks, 0)
-    texels[:, :, 1] = bc3_alpha(blocks, 8)
-    texels[:, :, 3] = 255
-    return assemble(texels, width, height)
+    return _decode(data, width, height, 2, signed=False)
 
 
 def decode_bc4_signed(data: np.ndarray, width: int, height: int) -> np.ndarray:
-    blocks = split(data, width, height, 8)
-    texels = np.zeros((blocks.shape[0], 16, 4), dtype=np.float32)
-    texels[:, :, 0] = _signed_channel(blocks, 0)
-    texels[:, :, 3] = 1.0
-    return assemble(texels, width, height)
+    return _decode(data, width, height, 1, signed=True)
 
 
 def decode_bc5_signed(data: np.ndarray, width: int, height: int) -> np.ndarray:
-    blocks = split(data, width, height, 16)
-    texels = np.zeros((blocks.shape[0], 16, 4), dtype=np.float32)
-    texels[:, :, 0] = _signed_channel(blocks, 0)
-    texels[:, :, 1] = _signed_channel(blocks, 8)
-    texels[:, :, 3] = 1.0
-    return assemble(texels, width, height)
+    return _decode(data, width, height, 2, signed=True)
