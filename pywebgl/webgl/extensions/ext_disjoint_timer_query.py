@@ -81,12 +81,19 @@ class EXT_disjoint_timer_query(ExtensionObject):  # noqa: N801 - the extension's
         return query._context is gl and not query._deleted and query._target is not None
 
     # -- measuring ----------------------------------------------------------------------------
-    def beginQueryEXT(self, target: int, query: WebGLTimerQueryEXT) -> None:
+    def _live_for(self, target: int, wanted: int, fn: str) -> Any:
+        """The live context when ``target`` is the one target ``fn`` takes; None on a lost
+        context (no error) or after INVALID_ENUM for any other target."""
         gl = self._live()
+        if gl is not None and target != wanted:
+            name = "TIME_ELAPSED_EXT" if wanted == self.TIME_ELAPSED_EXT else "TIMESTAMP_EXT"
+            gl._error(E.INVALID_ENUM, f"{fn}: target must be {name}")
+            return None
+        return gl
+
+    def beginQueryEXT(self, target: int, query: WebGLTimerQueryEXT) -> None:
+        gl = self._live_for(target, self.TIME_ELAPSED_EXT, "beginQueryEXT")
         if gl is None:
-            return
-        if target != self.TIME_ELAPSED_EXT:
-            gl._error(E.INVALID_ENUM, "beginQueryEXT: target must be TIME_ELAPSED_EXT")
             return
         if not self._query_ok(gl, query, "beginQueryEXT"):
             return
@@ -101,11 +108,8 @@ class EXT_disjoint_timer_query(ExtensionObject):  # noqa: N801 - the extension's
         st.start(gl, query)
 
     def endQueryEXT(self, target: int) -> None:
-        gl = self._live()
+        gl = self._live_for(target, self.TIME_ELAPSED_EXT, "endQueryEXT")
         if gl is None:
-            return
-        if target != self.TIME_ELAPSED_EXT:
-            gl._error(E.INVALID_ENUM, "endQueryEXT: target must be TIME_ELAPSED_EXT")
             return
         st = T.state_of(gl)
         if st.active is None:
@@ -114,11 +118,8 @@ class EXT_disjoint_timer_query(ExtensionObject):  # noqa: N801 - the extension's
         st.stop(gl)
 
     def queryCounterEXT(self, query: WebGLTimerQueryEXT, target: int) -> None:
-        gl = self._live()
+        gl = self._live_for(target, self.TIMESTAMP_EXT, "queryCounterEXT")
         if gl is None:
-            return
-        if target != self.TIMESTAMP_EXT:
-            gl._error(E.INVALID_ENUM, "queryCounterEXT: target must be TIMESTAMP_EXT")
             return
         if not self._query_ok(gl, query, "queryCounterEXT"):
             return
