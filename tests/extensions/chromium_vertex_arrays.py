@@ -266,15 +266,7 @@ def main(argv: list[str]) -> int:
             entries[name] = {"digest": C.program_digest(program), "messages": theirs.messages,
                              "outputs": theirs.outputs}
     if "--check" not in argv:
-        arrays, meta = {}, {}
-        for name, e in entries.items():
-            meta[name] = {"digest": e["digest"], "messages": e["messages"], "n": len(e["outputs"])}
-            for i, a in enumerate(e["outputs"]):
-                arrays[f"{name}/{i}"] = a
-        DATA.parent.mkdir(parents=True, exist_ok=True)
-        import json
-
-        np.savez_compressed(DATA, __meta__=np.array(json.dumps(meta)), **arrays)
+        C.save_oracle(entries, DATA)
     return 0
 
 

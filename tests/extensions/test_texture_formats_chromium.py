@@ -9,9 +9,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.differential.compare import compare
+from tests.differential.compare import compare, program_digest
 from tests.differential.harness import run_pywebgl
-from tests.extensions.texture_format_scenes import ATTRS, SCENES, digest, load_oracle
+from tests.extensions.texture_format_scenes import ATTRS, SCENES, load_oracle
 
 ORACLE = load_oracle()
 
@@ -22,7 +22,7 @@ def test_scene_matches_chromium(name: str) -> None:
     entry = ORACLE.get(name)
     assert entry is not None, f"no oracle: python3 -m tests.extensions.texture_format_scenes {name}"
     ours, program = run_pywebgl(spec.fn, spec.w, spec.h, ATTRS)
-    assert digest(program) == entry["digest"], f"{name} changed since it was recorded"
+    assert program_digest(program) == entry["digest"], f"{name} changed since it was recorded"
     assert not entry["messages"], f"the browser reported: {entry['messages']}"
     verdict = compare(ours.outputs, entry["outputs"], spec.tol, 0.0)
     assert verdict.ok, f"{name} ({spec.note}): {verdict.text}"

@@ -9,8 +9,6 @@ Chromium and stores its outputs in ``data/texture_formats_chromium.npz``
 
 from __future__ import annotations
 
-import hashlib
-import json
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -19,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from tests.differential import compare as C
 from tests.differential.harness import Img
 from tests.differential.scenes import VS_TEX, checker, clear, level_colors, program, tex_quad
 
@@ -327,30 +326,14 @@ def texture_extension_errors(gl: Any) -> None:
 
 
 # -- the oracle store --------------------------------------------------------------------------
-def digest(program: dict) -> str:
-    cmds = [c for c in program["cmds"] if c[0] != "bindAttribLocation"]
-    blob = json.dumps([program["w"], program["h"], program["attrs"], cmds, program["blobs"]])
-    return hashlib.sha256(blob.encode()).hexdigest()[:16]
-
-
 ATTRS = {"antialias": False, "preserveDrawingBuffer": True}
 
 
 def load_oracle() -> dict[str, dict]:
-    if not ORACLE.is_file():
-        return {}
-    out: dict[str, dict] = {}
-    with np.load(ORACLE, allow_pickle=False) as z:
-        meta = json.loads(str(z["__meta__"]))
-        for name, info in meta.items():
-            outputs = [z[f"{name}/{i}"] for i in range(info["n"])]
-            out[name] = {"digest": info["digest"], "messages": info["messages"],
-                         "outputs": outputs}  # fmt: skip
-    return out
+    return C.load_oracle(ORACLE)
 
 
 def record(names: list[str]) -> int:
-    from tests.differential.compare import compare
     from tests.differential.harness import Browser, run_pywebgl
 
     entries = load_oracle()
@@ -359,17 +342,11 @@ def record(names: list[str]) -> int:
             spec = SCENES[name]
             ours, prog = run_pywebgl(spec.fn, spec.w, spec.h, ATTRS)
             theirs = browser.run(prog, ours.outputs)
-            entries[name] = {"digest": digest(prog), "messages": theirs.messages,
+            entries[name] = {"digest": C.program_digest(prog), "messages": theirs.messages,
                              "outputs": theirs.outputs}  # fmt: skip
-            verdict = compare(ours.outputs, theirs.outputs, spec.tol, 0.0)
+            verdict = C.compare(ours.outputs, theirs.outputs, spec.tol, 0.0)
             print(f"{name:42s} {'ok' if verdict.ok else 'DIFFERS'}  {verdict.text[:120]}")
-    arrays, meta = {}, {}
-    for name, e in sorted(entries.items()):
-        meta[name] = {"digest": e["digest"], "messages": e["messages"], "n": len(e["outputs"])}
-        for i, a in enumerate(e["outputs"]):
-            arrays[f"{name}/{i}"] = a
-    ORACLE.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(ORACLE, __meta__=np.array(json.dumps(meta)), **arrays)
+    C.save_oracle(entries, ORACLE)
     return 0
 
 
