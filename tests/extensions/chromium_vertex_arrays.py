@@ -22,6 +22,7 @@ import numpy as np
 
 from tests.differential import compare as C
 from tests.differential.harness import Recorder, Run
+from tests.extensions.instanced_drawing import array, elements, tile_row
 from tests.gl_programs import build_program
 
 DATA = Path(__file__).resolve().parent / "data" / "vertex_arrays_chromium.npz"
@@ -62,22 +63,6 @@ def _program(gl: Any, vs: str, fs: str, names: list[str]) -> Any:
     return build_program(gl, vs, fs, attributes=names, check=False)
 
 
-def _array(gl: Any, loc: int, values: Any, size: int) -> Any:
-    buf = gl.createBuffer()
-    gl.bindBuffer(gl.ARRAY_BUFFER, buf)
-    gl.bufferData(gl.ARRAY_BUFFER, np.asarray(values, np.float32), gl.STATIC_DRAW)
-    gl.enableVertexAttribArray(loc)
-    gl.vertexAttribPointer(loc, size, gl.FLOAT, False, 0, 0)
-    return buf
-
-
-def _elements(gl: Any, indices: Any) -> Any:
-    buf = gl.createBuffer()
-    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, buf)
-    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, np.asarray(indices, np.uint16), gl.STATIC_DRAW)
-    return buf
-
-
 def _read(gl: Any) -> None:
     gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, np.zeros((H, W, 4), np.uint8))
 
@@ -104,10 +89,10 @@ def instanced_draws(gl: Any) -> None:
     _program(gl, INSTANCE_VS, COLOR_FS, ["aPosition", "aOffset", "aColor"])
     gl.enable(gl.BLEND)
     gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA)
-    _array(gl, 0, [-1, -1, 1, -1, -1, 1, 1, 1, 0, 1.2, -0.3, 0.2], 2)
-    _array(gl, 1, [-0.4, -0.3, 0.0, 0.1, 0.35, -0.15, 0.1, 0.4, -0.3, 0.3], 2)
+    array(gl, 0, [-1, -1, 1, -1, -1, 1, 1, 1, 0, 1.2, -0.3, 0.2], 2)
+    array(gl, 1, [-0.4, -0.3, 0.0, 0.1, 0.35, -0.15, 0.1, 0.4, -0.3, 0.3], 2)
     ext.vertexAttribDivisorANGLE(1, 1)
-    _array(gl, 2, [1, 0, 0, .5, 0, 1, 0, .6, 0, 0, 1, .4, 1, 1, 0, .7, 0, 1, 1, .5], 4)
+    array(gl, 2, [1, 0, 0, .5, 0, 1, 0, .6, 0, 0, 1, .4, 1, 1, 0, .7, 0, 1, 1, .5], 4)
     ext.vertexAttribDivisorANGLE(2, 2)
     for mode in (gl.TRIANGLE_STRIP, gl.TRIANGLE_FAN, gl.TRIANGLES, gl.LINES, gl.POINTS):
         gl.clear(gl.COLOR_BUFFER_BIT)
@@ -115,7 +100,7 @@ def instanced_draws(gl: Any) -> None:
         gl.getError()
         _read(gl)
     gl.clear(gl.COLOR_BUFFER_BIT)
-    _elements(gl, [0, 1, 2, 2, 1, 3, 2, 3, 4])
+    elements(gl, [0, 1, 2, 2, 1, 3, 2, 3, 4])
     ext.drawElementsInstancedANGLE(gl.TRIANGLES, 9, gl.UNSIGNED_SHORT, 0, 4)
     gl.getError()
     _read(gl)
@@ -131,17 +116,17 @@ def vertex_array_objects(gl: Any) -> None:
     _program(gl, INSTANCE_VS, COLOR_FS, ["aPosition", "aOffset", "aColor"])
     gl.vertexAttrib2f(1, 0.0, 0.0)
     quad = [-1, -1, 1, -1, -1, 1, 1, 1]
-    _array(gl, 0, quad, 2)
-    _array(gl, 2, [1, 0, 0, 1] * 2 + [0, 0, 1, 1] * 2, 4)
+    array(gl, 0, quad, 2)
+    array(gl, 2, [1, 0, 0, 1] * 2 + [0, 0, 1, 1] * 2, 4)
     a = vao.createVertexArrayOES()
     vao.bindVertexArrayOES(a)
-    _array(gl, 0, [0.5 * v for v in quad], 2)
+    array(gl, 0, [0.5 * v for v in quad], 2)
     gl.vertexAttrib4f(2, 0, 1, 0, 1)
     b = vao.createVertexArrayOES()
     vao.bindVertexArrayOES(b)
-    _array(gl, 0, [-1, -1, 0.2, -1, -1, 0.2, 0.2, 0.2], 2)
-    _array(gl, 2, [1, 1, 0, 1] * 4, 4)
-    _elements(gl, [0, 1, 2, 2, 1, 3])
+    array(gl, 0, [-1, -1, 0.2, -1, -1, 0.2, 0.2, 0.2], 2)
+    array(gl, 2, [1, 1, 0, 1] * 4, 4)
+    elements(gl, [0, 1, 2, 2, 1, 3])
     for bound in (None, a, b):
         vao.bindVertexArrayOES(bound)
         gl.clear(gl.COLOR_BUFFER_BIT)
@@ -172,20 +157,13 @@ def multi_draw(gl: Any) -> None:
     angle = Ext(gl, "ANGLE_instanced_arrays")
     _program(gl, DRAW_ID_VS, COLOR_FS, ["aPosition", "aInstance"])
     n = 12
-    flat, verts, idx = [], [], []
-    for i in range(n):
-        x0 = -1 + 2 * i / n + 0.02
-        x1 = x0 + 2 / n - 0.04
-        q = [(x0, -0.9), (x1, -0.9), (x1, 0.9), (x0, 0.9)]
-        verts += q
-        idx += [4 * i + k for k in (0, 1, 2, 0, 2, 3)]
-        flat += [q[k] for k in (0, 1, 2, 0, 2, 3)]
-    flat_buf = _array(gl, 0, np.array(flat).reshape(-1), 2)
+    flat, verts, idx = tile_row(n, 0.02)
+    flat_buf = array(gl, 0, flat, 2)
     verts_buf = gl.createBuffer()
     gl.bindBuffer(gl.ARRAY_BUFFER, verts_buf)
-    gl.bufferData(gl.ARRAY_BUFFER, np.array(verts, np.float32).reshape(-1), gl.STATIC_DRAW)
-    _elements(gl, idx)
-    _array(gl, 1, [0, 1, 2, 3], 1)
+    gl.bufferData(gl.ARRAY_BUFFER, verts, gl.STATIC_DRAW)
+    elements(gl, idx)
+    array(gl, 1, [0, 1, 2, 3], 1)
     gl.vertexAttrib1f(1, 1.5)
     gl.disableVertexAttribArray(1)
     t = 2 * n

@@ -65,6 +65,22 @@ def elements(gl, indices, dtype=np.uint16):
     return buf
 
 
+def tile_row(n: int, margin: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A row of ``n`` quads across clip space, ``margin`` in from their cells' sides: the
+    non-indexed triangle vertices (float32 x, y), the 4 indexed vertices per quad, and the
+    uint16 indices (two triangles per quad)."""
+    flat, verts, idx = [], [], []
+    for i in range(n):
+        x0 = -1 + 2 * i / n + margin
+        x1 = x0 + 2 / n - 2 * margin
+        quad = [(x0, -0.9), (x1, -0.9), (x1, 0.9), (x0, 0.9)]
+        verts += quad
+        idx += [4 * i + k for k in (0, 1, 2, 0, 2, 3)]
+        flat += [quad[k] for k in (0, 1, 2, 0, 2, 3)]
+    return (np.array(flat, np.float32).reshape(-1), np.array(verts, np.float32).reshape(-1),
+            np.array(idx, np.uint16))
+
+
 # A quad covering [-1, 0] x [-1, 0] (the lower-left quarter of clip space) as two triangles.
 QUARTER_QUAD = [-1, -1, 0, -1, -1, 0, -1, 0, 0, -1, 0, 0]
 # Offsets moving it to each quarter, and one colour per quarter.

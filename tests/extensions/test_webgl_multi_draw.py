@@ -14,7 +14,16 @@ import pytest
 
 from pywebgl.glsl import compile_shader
 
-from .instanced_drawing import COLOR_FS, PATHS, array, context, elements, errors, program
+from .instanced_drawing import (
+    COLOR_FS,
+    PATHS,
+    array,
+    context,
+    elements,
+    errors,
+    program,
+    tile_row,
+)
 
 TILES = 8  # quads in a row, two triangles each
 ID_SELECT = """
@@ -37,16 +46,7 @@ RGB = [[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255]]
 
 def tiles() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A row of TILES quads: non-indexed vertices, indexed vertices, indices."""
-    flat, verts, idx = [], [], []
-    for i in range(TILES):
-        x0 = -1 + 2 * i / TILES + 0.05
-        x1 = x0 + 2 / TILES - 0.1
-        quad = [(x0, -0.9), (x1, -0.9), (x1, 0.9), (x0, 0.9)]
-        verts += quad
-        idx += [4 * i + k for k in (0, 1, 2, 0, 2, 3)]
-        flat += [quad[k] for k in (0, 1, 2, 0, 2, 3)]
-    return (np.array(flat, np.float32).reshape(-1), np.array(verts, np.float32).reshape(-1),
-            np.array(idx, np.uint16))
+    return tile_row(TILES, 0.05)
 
 
 def scene(compiled, vs, *, indexed, instanced):
