@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from gen_webgl_idl import Parser, resolve_type, tokenize  # noqa: E402
+from gen_webgl_idl import Parser, resolve_type, tokenize, write_or_check  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_IDL = ROOT / "pywebgl" / "webgl" / "extensions" / "extensions.idl"
@@ -78,14 +78,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--check", action="store_true", help="compare instead of writing")
     args = ap.parse_args(argv)
     text = render(build_table(args.idl.read_text()))
-    if args.check:
-        current = args.output.read_text() if args.output.is_file() else ""
-        if current != text:
-            print(f"gen_extension_idl: {args.output} is stale; regenerate it", file=sys.stderr)
-            return 1
-        return 0
-    args.output.write_text(text)
-    return 0
+    return write_or_check(args.output, text, args.check, "gen_extension_idl")
 
 
 if __name__ == "__main__":

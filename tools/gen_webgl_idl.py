@@ -373,13 +373,19 @@ def main(argv: list[str] | None = None) -> int:
             print(f"gen_webgl_idl: error: {p} not found", file=sys.stderr)
             return 2
     text = render(build_table([(p.name, p.read_text()) for p in paths], args.interface))
-    if args.check:
-        current = args.output.read_text() if args.output.is_file() else ""
+    return write_or_check(args.output, text, args.check, "gen_webgl_idl")
+
+
+def write_or_check(output: Path, text: str, check: bool, tool: str) -> int:
+    """Write the generated ``text`` to ``output``; with ``check``, only compare (exit 1 and a
+    one-line message when the checked-in file is out of date)."""
+    if check:
+        current = output.read_text() if output.is_file() else ""
         if current != text:
-            print(f"gen_webgl_idl: {args.output} is out of date; regenerate it", file=sys.stderr)
+            print(f"{tool}: {output} is out of date; regenerate it", file=sys.stderr)
             return 1
         return 0
-    args.output.write_text(text)
+    output.write_text(text)
     return 0
 
 
