@@ -320,6 +320,14 @@ def chromium_page() -> Iterator[Any]:
             browser.close()
 
 
+def live_browser_session() -> Iterator[Browser]:
+    """Body of a module-scoped ``live_browser`` fixture: one replaying ``Browser`` for the
+    module's opt-in live checks (skipped as ``skip_unless_live_browser`` says)."""
+    skip_unless_live_browser()
+    with Browser() as browser:
+        yield browser
+
+
 class Browser:
     """One Chromium page running ``REPLAYER_JS`` (context manager)."""
 

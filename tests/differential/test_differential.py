@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 from .compare import assert_matches_oracle, load_oracle, scene_params
-from .harness import Browser, skip_unless_live_browser
+from .harness import live_browser_session
 from .scenes import SCENES
 
 ORACLE = load_oracle()
@@ -47,11 +47,7 @@ def test_harness_outputs_are_real_renders() -> None:
     assert drawn >= len(SCENES) * 0.8
 
 
-@pytest.fixture(scope="module")
-def live_browser() -> Any:
-    skip_unless_live_browser()
-    with Browser() as browser:
-        yield browser
+live_browser = pytest.fixture(scope="module", name="live_browser")(live_browser_session)
 
 
 @pytest.mark.parametrize("name", list(SCENES))

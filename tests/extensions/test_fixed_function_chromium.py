@@ -17,7 +17,7 @@ import pytest
 
 from pywebgl import Canvas
 from tests.differential.compare import assert_matches_oracle, load_oracle, scene_params
-from tests.differential.harness import Browser, skip_unless_live_browser
+from tests.differential.harness import live_browser_session
 from tests.extensions.drawing import renderer
 from tests.extensions.fixed_function_scenes import SCENES
 from tests.extensions.record_fixed_function import ORACLE as ORACLE_PATH
@@ -58,11 +58,7 @@ def test_scene_is_identical_on_every_renderer_path(other: str, name: str) -> Non
     assert np.array_equal(*results)
 
 
-@pytest.fixture(scope="module")
-def live_browser() -> Any:
-    skip_unless_live_browser()
-    with Browser() as browser:
-        yield browser
+live_browser = pytest.fixture(scope="module", name="live_browser")(live_browser_session)
 
 
 @pytest.mark.parametrize("name", list(SCENES))
