@@ -9,7 +9,6 @@ again (headless Chromium, ANGLE on SwiftShader) with
 
 from __future__ import annotations
 
-import base64
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +16,7 @@ import numpy as np
 from pywebgl.webgl.compressed import astc, bptc
 from tests.differential.compare import load_pixels, save_pixels
 from tests.differential.harness import chromium_page
+from tests.extensions.compressed_chromium import draw_in_chromium
 
 DATA = Path(__file__).parent / "data" / "bptc_astc_chromium.npz"
 
@@ -36,55 +36,11 @@ def blocks(fmt: int) -> np.ndarray:
     return np.random.default_rng([5, fmt]).integers(0, 256, (count, 16), dtype=np.uint8)
 
 
-_PAGE_JS = r"""
-([ext, fmt, w, h, b64]) => {
-  const canvas = document.createElement("canvas");
-  canvas.width = w; canvas.height = h;
-  const gl = canvas.getContext("webgl", {antialias: false, preserveDrawingBuffer: true});
-  if (!gl.getExtension(ext)) return "missing " + ext;
-  const shader = (kind, src) => {
-    const s = gl.createShader(kind); gl.shaderSource(s, src); gl.compileShader(s); return s; };
-  const pr = gl.createProgram();
-  gl.attachShader(pr, shader(gl.VERTEX_SHADER,
-    "attribute vec2 p; varying vec2 uv; void main(){uv=p*0.5+0.5; gl_Position=vec4(p,0.,1.);}"));
-  gl.attachShader(pr, shader(gl.FRAGMENT_SHADER,
-    "precision highp float; uniform sampler2D t; varying vec2 uv;" +
-    "void main(){gl_FragColor=texture2D(t,uv);}"));
-  gl.bindAttribLocation(pr, 0, "p"); gl.linkProgram(pr); gl.useProgram(pr);
-  gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer());
-  gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-1,-1,1,-1,-1,1,1,1]), gl.STATIC_DRAW);
-  gl.enableVertexAttribArray(0); gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
-  gl.bindTexture(gl.TEXTURE_2D, gl.createTexture());
-  for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER])
-    gl.texParameteri(gl.TEXTURE_2D, p, gl.NEAREST);
-  for (const p of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T])  // NPOT footprints
-    gl.texParameteri(gl.TEXTURE_2D, p, gl.CLAMP_TO_EDGE);
-  const s = atob(b64); const data = new Uint8Array(s.length);
-  for (let i = 0; i < s.length; i++) data[i] = s.charCodeAt(i);
-  gl.compressedTexImage2D(gl.TEXTURE_2D, 0, fmt, w, h, 0, data);
-  gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
-  const err = gl.getError();
-  if (err) return "GL error " + err;
-  const px = new Uint8Array(w * h * 4);
-  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
-  let out = ""; for (let i = 0; i < px.length; i++) out += String.fromCharCode(px[i]);
-  return btoa(out);
-}
-"""
-
-
 def chromium_pixels() -> dict[int, np.ndarray]:
     """Draw every case in headless Chromium: {format: uint8 (h, w, 4), row 0 = texture row 0}."""
-    out = {}
     with chromium_page() as page:
-        for fmt, (ext, bw, bh, count) in cases().items():
-            b64 = base64.b64encode(blocks(fmt).tobytes()).decode()
-            reply = page.evaluate(_PAGE_JS, [ext, fmt, bw * count, bh, b64])
-            if len(reply) < 64:
-                raise RuntimeError(f"{hex(fmt)}: {reply}")
-            px = np.frombuffer(base64.b64decode(reply), np.uint8)
-            out[fmt] = px.reshape(bh, bw * count, 4).copy()
-    return out
+        return {fmt: draw_in_chromium(page, [ext], fmt, bw * count, bh, blocks(fmt))
+                for fmt, (ext, bw, bh, count) in cases().items()}
 
 
 def load() -> dict[int, np.ndarray]:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import base64
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -43,9 +44,9 @@ def scale_offset(fmt: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
 
 
 _PAGE_JS = r"""
-([vs, fs, exts, fmt, size, b64, scale, offset]) => {
+([vs, fs, exts, fmt, w, h, b64, scale, offset]) => {
   const canvas = document.createElement("canvas");
-  canvas.width = size; canvas.height = size;
+  canvas.width = w; canvas.height = h;
   const gl = canvas.getContext("webgl", {antialias: false, preserveDrawingBuffer: true});
   for (const e of exts) if (!gl.getExtension(e)) return "missing " + e;
   const prog = gl.createProgram();
@@ -62,37 +63,41 @@ _PAGE_JS = r"""
   gl.bindTexture(gl.TEXTURE_2D, gl.createTexture());
   for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER])
     gl.texParameteri(gl.TEXTURE_2D, p, gl.NEAREST);
-  for (const p of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T])
+  for (const p of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T])  // also NPOT sizes
     gl.texParameteri(gl.TEXTURE_2D, p, gl.CLAMP_TO_EDGE);
   const s = atob(b64); const data = new Uint8Array(s.length);
   for (let i = 0; i < s.length; i++) data[i] = s.charCodeAt(i);
-  gl.compressedTexImage2D(gl.TEXTURE_2D, 0, fmt, size, size, 0, data);
+  gl.compressedTexImage2D(gl.TEXTURE_2D, 0, fmt, w, h, 0, data);
   gl.clearColor(0, 0, 0, 0); gl.clear(gl.COLOR_BUFFER_BIT);
   gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
   const err = gl.getError();
   if (err) return "GL error " + err;
-  const px = new Uint8Array(size * size * 4);
-  gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const px = new Uint8Array(w * h * 4);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
   let out = ""; for (let i = 0; i < px.length; i++) out += String.fromCharCode(px[i]);
   return btoa(out);
 }
 """
 
 
+def draw_in_chromium(page: Any, extensions: list[str], fmt: int, w: int, h: int,
+                     data: np.ndarray, scale: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0),
+                     offset: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)) -> np.ndarray:  # fmt: skip
+    """Upload ``data`` as a w x h ``fmt`` texture in a fresh canvas of Chromium's ``page`` and
+    draw it over the canvas (NEAREST, texel * scale + offset): uint8 (h, w, 4), row 0 bottom."""
+    b64 = base64.b64encode(np.ascontiguousarray(data).tobytes()).decode()
+    reply = page.evaluate(_PAGE_JS, [VERTEX, SAMPLE_FRAGMENT, extensions, fmt, w, h, b64,
+                                     list(scale), list(offset)])  # fmt: skip
+    if len(reply) < 64:
+        raise RuntimeError(f"{hex(fmt)}: {reply}")
+    return np.frombuffer(base64.b64decode(reply), np.uint8).reshape(h, w, 4).copy()
+
+
 def chromium_pixels() -> dict[int, np.ndarray]:
     """Draw every format in headless Chromium: {format: uint8 (SIZE, SIZE, 4), row 0 bottom}."""
-    out = {}
     with chromium_page() as page:
-        for fmt in formats():
-            scale, offset = scale_offset(fmt)
-            b64 = base64.b64encode(blocks(fmt).tobytes()).decode()
-            reply = page.evaluate(_PAGE_JS, [VERTEX, SAMPLE_FRAGMENT, EXTENSIONS, fmt, SIZE, b64,
-                                             list(scale), list(offset)])  # fmt: skip
-            if len(reply) < 64:
-                raise RuntimeError(f"{C.FORMATS[fmt].name}: {reply}")
-            px = np.frombuffer(base64.b64decode(reply), np.uint8)
-            out[fmt] = px.reshape(SIZE, SIZE, 4).copy()
-    return out
+        return {fmt: draw_in_chromium(page, EXTENSIONS, fmt, SIZE, SIZE, blocks(fmt),
+                                      *scale_offset(fmt)) for fmt in formats()}  # fmt: skip
 
 
 def load() -> dict[int, np.ndarray]:
