@@ -9,6 +9,7 @@ import numpy as np
 from pywebgl import Canvas
 from pywebgl.pipeline import compiled as compiled_kernels
 from pywebgl.pipeline.software_renderer import SoftwareRenderer
+from tests.gl_programs import build_program
 
 # Which renderer paths exist here: the Numba kernels only when Numba is installed.
 PATHS = [False, True] if compiled_kernels.available() else [False]
@@ -43,20 +44,8 @@ def context(width: int = 32, height: int = 32, *, compiled: bool = False, **attr
 
 def program(gl, vs: str = OFFSET_VS, fs: str = COLOR_FS, locations=None):
     """Compile, bind attribute locations, link and use; asserts the link succeeded."""
-    prog = gl.createProgram()
-    for kind, src in ((gl.VERTEX_SHADER, vs), (gl.FRAGMENT_SHADER, fs)):
-        sh = gl.createShader(kind)
-        gl.shaderSource(sh, src)
-        gl.compileShader(sh)
-        assert gl.getShaderParameter(sh, gl.COMPILE_STATUS), gl.getShaderInfoLog(sh)
-        gl.attachShader(prog, sh)
     names = {"aPosition": POSITION, "aOffset": OFFSET, "aColor": COLOR}
-    for name, loc in (locations or names).items():
-        gl.bindAttribLocation(prog, loc, name)
-    gl.linkProgram(prog)
-    assert gl.getProgramParameter(prog, gl.LINK_STATUS), gl.getProgramInfoLog(prog)
-    gl.useProgram(prog)
-    return prog
+    return build_program(gl, vs, fs, attributes=locations or names)
 
 
 def array(gl, loc: int, values, size: int, target=None):
@@ -74,6 +63,22 @@ def elements(gl, indices, dtype=np.uint16):
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, buf)
     gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, np.asarray(indices, dtype), gl.STATIC_DRAW)
     return buf
+
+
+def tile_row(n: int, margin: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A row of ``n`` quads across clip space, ``margin`` in from their cells' sides: the
+    non-indexed triangle vertices (float32 x, y), the 4 indexed vertices per quad, and the
+    uint16 indices (two triangles per quad)."""
+    flat, verts, idx = [], [], []
+    for i in range(n):
+        x0 = -1 + 2 * i / n + margin
+        x1 = x0 + 2 / n - 2 * margin
+        quad = [(x0, -0.9), (x1, -0.9), (x1, 0.9), (x0, 0.9)]
+        verts += quad
+        idx += [4 * i + k for k in (0, 1, 2, 0, 2, 3)]
+        flat += [quad[k] for k in (0, 1, 2, 0, 2, 3)]
+    return (np.array(flat, np.float32).reshape(-1), np.array(verts, np.float32).reshape(-1),
+            np.array(idx, np.uint16))
 
 
 # A quad covering [-1, 0] x [-1, 0] (the lower-left quarter of clip space) as two triangles.
