@@ -2,14 +2,16 @@
 
     python3 benchmarks/bench_lessons.py [--frames N] [--warmup W] [--scenes NAME ...]
                                         [--assets DIR] [--no-mesa] [--drivers llvmpipe softpipe]
-                                        [--lp-threads T] [--save-dir DIR]
+                                        [--lp-threads T ...] [--save-dir DIR]
 
 Every scene runs the lesson's own page code (``pywebgl.lessons.lessonNN.Page`` under
 :class:`pywebgl.lessons.host.LessonHost`, 16 ms per frame on the host's fake clock); each
 frame is one animation-frame step followed by a full
 ``gl.readPixels(0, 0, 500, 500, RGBA, UNSIGNED_BYTE)``.  Scenes: ``lessonNN`` (1-16) and
 ``layers`` (``benchmarks/scene_layers.py``: ten textured full-canvas quads, depth-tested, back
-to front).  Warm-up frames are excluded; the figures are medians over ``--frames`` frames.
+to front), ``blend`` (``scene_blend_layers.py``: four full-canvas textured quads, alpha-blended:
+fill-bound) and ``drawcalls`` (``scene_tiny_quads.py``: 1,000 draws of a 2x2-pixel quad:
+draw-call-bound).  Warm-up frames are excluded; the figures are medians over ``--frames`` frames.
 
 Per scene and backend it prints frames per second and ms per frame (median wall clock), the
 median CPU time of the process per frame (steadier when other processes share the CPU),
@@ -58,7 +60,11 @@ for p in (str(ROOT), str(HERE)):
 
 W = H = 500
 DT_MS = 16
-DEFAULT_SCENES = ["lesson13", "layers", "lesson09", "lesson01", "lesson07", "lesson11"]
+DEFAULT_SCENES = ["lesson13", "layers", "blend", "drawcalls", "lesson09", "lesson01", "lesson07",
+                  "lesson11"]  # fmt: skip
+#: Benchmark pages beside the lessons: scene name -> module in benchmarks/
+EXTRA_SCENES = {"layers": "scene_layers", "blend": "scene_blend_layers",
+                "drawcalls": "scene_tiny_quads"}  # fmt: skip
 MESA_DRIVERS = ("llvmpipe", "softpipe")
 DESCRIPTIONS = {
     "lesson01": "triangle + square, flat white",
@@ -67,6 +73,8 @@ DESCRIPTIONS = {
     "lesson11": "textured moon sphere, per-vertex lighting",
     "lesson13": "moon + crate, per-fragment lighting",
     "layers": "10 textured full-screen quads, depth test, back to front",
+    "blend": "fill-bound: 4 textured full-screen quads, alpha-blended, no depth test",
+    "drawcalls": "draw-call-bound: 1,000 draws of a blended 2x2-pixel quad",
 }
 
 
@@ -82,10 +90,10 @@ SCENE_CONTROLS: dict[str, dict[str, bool | str]] = {"lesson09": {"twinkle": True
 
 def scene_module(name: str) -> Any:
     """The lesson-shaped module a scene name stands for."""
-    if name == "layers":
-        import scene_layers
+    if name in EXTRA_SCENES:
+        import importlib
 
-        return scene_layers
+        return importlib.import_module(EXTRA_SCENES[name])
     from pywebgl.lessons import get_lesson
 
     return get_lesson(name)
@@ -101,17 +109,17 @@ def scene_description(name: str) -> str:
     return text
 
 
-ALL_SCENES = [f"lesson{k:02d}" for k in range(1, 17)] + ["layers"]
+ALL_SCENES = [f"lesson{k:02d}" for k in range(1, 17)] + list(EXTRA_SCENES)
 
 
 def check_scene_name(name: str) -> str:
-    if name in ("layers", "all"):
+    if name in EXTRA_SCENES or name == "all":
         return name
     digits = name.removeprefix("lesson")
     if digits.isdigit() and 1 <= int(digits) <= 16:
         return f"lesson{int(digits):02d}"
     raise argparse.ArgumentTypeError(
-        f"unknown scene {name!r} (lesson1..lesson16, layers, or all)"
+        f"unknown scene {name!r} (lesson1..lesson16, {', '.join(EXTRA_SCENES)}, or all)"
     )
 
 
@@ -291,7 +299,8 @@ def mesa_worker(args: argparse.Namespace) -> int:
     """``--worker DRIVER``: run the scenes on Mesa, print one JSON document on stdout."""
     from mgl_backend import MesaUnavailable, create_mesa_canvas
 
-    doc: dict[str, Any] = {"driver": args.worker, "results": []}
+    label = args.label or args.worker
+    doc: dict[str, Any] = {"driver": label, "results": []}
     try:
         probe = create_mesa_canvas(W, H)
     except MesaUnavailable as exc:
@@ -299,6 +308,8 @@ def mesa_worker(args: argparse.Namespace) -> int:
         print(json.dumps(doc))
         return 0
     doc["renderer"] = probe.renderer
+    if args.worker == "llvmpipe":
+        doc["lp_threads"] = int(os.environ.get("LP_NUM_THREADS", "0") or 0)
     doc["version"] = probe.getContext("webgl").getParameter(0x1F02)
     if args.worker not in doc["renderer"]:
         doc["skipped"] = f"asked for {args.worker} but Mesa gave {doc['renderer']!r}"
@@ -309,22 +320,43 @@ def mesa_worker(args: argparse.Namespace) -> int:
         try:
             # a fresh context per scene, as a page load gets; creating it makes it current
             alive.append(create_mesa_canvas(W, H))
-            res = run_scene(name, args.worker, alive[-1], args,
+            res = run_scene(name, label, alive[-1], args,
                             count_fragments=_count_invocations)  # fmt: skip
         except Exception as exc:  # noqa: BLE001
-            res = SceneResult(name, args.worker, error=f"{type(exc).__name__}: {exc}")
+            res = SceneResult(name, label, error=f"{type(exc).__name__}: {exc}")
         _progress(res)
         doc["results"].append(res.to_json())
     print(json.dumps(doc))
     return 0
 
 
-def run_mesa(driver: str, args: argparse.Namespace, scenes: list[str]) -> dict[str, Any]:
+def mesa_label(driver: str, lp_threads: int) -> str:
+    """The table's name for a Mesa run: ``llvmpipe`` for LP_NUM_THREADS=0 (rasterizing in the
+    calling thread: one core, like pywebgl), ``lp-Nthr`` for N rasterizer threads."""
+    return f"lp-{lp_threads}thr" if driver == "llvmpipe" and lp_threads > 0 else driver
+
+
+def mesa_runs(args: argparse.Namespace) -> list[tuple[str, str, int]]:
+    """(label, driver, LP_NUM_THREADS) of each Mesa worker: llvmpipe once per --lp-threads."""
+    out = []
+    for driver in args.drivers:
+        for t in (args.lp_threads if driver == "llvmpipe" else [0]):
+            out.append((mesa_label(driver, t), driver, t))
+    return out
+
+
+def run_mesa(driver: str, args: argparse.Namespace, scenes: list[str],
+             lp_threads: int | None = None) -> dict[str, Any]:  # fmt: skip
+    """One worker process running ``scenes`` on ``driver`` (llvmpipe with ``lp_threads``
+    rasterizer threads, default the first of ``args.lp_threads``)."""
+    if lp_threads is None:
+        lp_threads = args.lp_threads if isinstance(args.lp_threads, int) else args.lp_threads[0]
+    label = mesa_label(driver, lp_threads)
     env = dict(os.environ)
     env.update(LIBGL_ALWAYS_SOFTWARE="1", GALLIUM_DRIVER=driver)
     if driver == "llvmpipe":
-        env["LP_NUM_THREADS"] = str(args.lp_threads)
-    cmd = [sys.executable, str(Path(__file__).resolve()), "--worker", driver,
+        env["LP_NUM_THREADS"] = str(lp_threads)
+    cmd = [sys.executable, str(Path(__file__).resolve()), "--worker", driver, "--label", label,
            "--frames", str(args.frames), "--warmup", str(args.warmup),
            "--warmup-ms", str(getattr(args, "warmup_ms", 0)),
            "--save-dir", args.save_dir, "--scenes", *scenes]  # fmt: skip
@@ -333,10 +365,10 @@ def run_mesa(driver: str, args: argparse.Namespace, scenes: list[str]) -> dict[s
     try:
         proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, text=True, timeout=1800)
     except subprocess.TimeoutExpired:
-        return {"driver": driver, "skipped": "timed out after 30 minutes", "results": []}
+        return {"driver": label, "skipped": "timed out after 30 minutes", "results": []}
     lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("{")]
     if proc.returncode != 0 or not lines:
-        return {"driver": driver, "results": [],
+        return {"driver": label, "results": [],
                 "skipped": f"worker exited with status {proc.returncode}"}  # fmt: skip
     return json.loads(lines[-1])
 
@@ -418,7 +450,8 @@ def print_report(args: argparse.Namespace, ours: list[SceneResult],
         if doc.get("skipped"):
             print(f"Mesa {doc['driver']}: comparison skipped: {doc['skipped']}")
             continue
-        extra = f", LP_NUM_THREADS={args.lp_threads}" if doc["driver"] == "llvmpipe" else ""
+        threads = doc.get("lp_threads")
+        extra = f", LP_NUM_THREADS={threads}" if threads is not None else ""
         print(f"Mesa {doc['driver']}: {doc.get('renderer')}, {doc.get('version')}{extra}")
         drivers[doc["driver"]] = {r["scene"]: SceneResult(**r) for r in doc["results"]}
     if args.mesa_skip_reason:
@@ -478,21 +511,26 @@ def main(argv: list[str] | None = None) -> int:
                     help="repeat the comparison R times (each round scene by scene), "
                     "pooling the frame times (steadier on a busy machine; default 2)")
     ap.add_argument("--scenes", nargs="+", type=check_scene_name, default=DEFAULT_SCENES,
-                    metavar="NAME", help="lessonNN (1-16) and/or layers, or all (the 16 "
-                    "lessons and layers); default: " + " ".join(DEFAULT_SCENES))  # fmt: skip
+                    metavar="NAME", help="lessonNN (1-16) and/or layers, blend, "
+                    "drawcalls, or all (the 16 lessons and those three); default: "
+                    + " ".join(DEFAULT_SCENES))  # fmt: skip
     ap.add_argument("--assets", metavar="DIR",
                     help="load the original lesson assets from DIR (default: built-in)")
     ap.add_argument("--no-mesa", action="store_true", help="skip the Mesa comparison")
     ap.add_argument("--drivers", nargs="+", choices=MESA_DRIVERS, default=list(MESA_DRIVERS))
-    ap.add_argument("--lp-threads", type=int, default=0, metavar="T",
-                    help="LP_NUM_THREADS for llvmpipe (default 0: rasterize in the calling "
-                    "thread, one core like pywebgl)")  # fmt: skip
+    ap.add_argument("--lp-threads", type=int, nargs="+", default=[0, 2], metavar="T",
+                    help="LP_NUM_THREADS for llvmpipe, one llvmpipe run per value (default 0 2: "
+                    "0 rasterizes in the calling thread, one core like pywebgl; 2 = two "
+                    "rasterizer threads)")  # fmt: skip
     ap.add_argument("--save-dir", default="/tmp/pywebgl-bench", metavar="DIR",
                     help="where the last frame of each scene/backend is saved as PNG")
     ap.add_argument("--worker", choices=MESA_DRIVERS, help=argparse.SUPPRESS)
+    ap.add_argument("--label", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if "all" in args.scenes:
         args.scenes = list(dict.fromkeys(ALL_SCENES + [n for n in args.scenes if n != "all"]))
+    if any(t < 0 for t in args.lp_threads):
+        ap.error("--lp-threads: LP_NUM_THREADS values must be 0 or more")
     if args.frames < 1 or args.warmup < 1 or args.rounds < 1:
         ap.error("--frames, --warmup and --rounds must be at least 1")
     if args.assets and not Path(args.assets).is_dir():
@@ -515,9 +553,11 @@ def main(argv: list[str] | None = None) -> int:
             ours[name] = merge_rounds([ours[name]], [res])[0] if name in ours else res
             if args.mesa_skip_reason:
                 continue
-            for driver in args.drivers:
-                mesa[driver] = add_mesa_results(mesa.get(driver), run_mesa(driver, args, [name]))
-    print_report(args, [ours[n] for n in args.scenes], [mesa[d] for d in args.drivers if d in mesa])
+            for label, driver, threads in mesa_runs(args):
+                mesa[label] = add_mesa_results(mesa.get(label),
+                                               run_mesa(driver, args, [name], threads))
+    labels = [run[0] for run in mesa_runs(args)]
+    print_report(args, [ours[n] for n in args.scenes], [mesa[k] for k in labels if k in mesa])
     return 0
 
 

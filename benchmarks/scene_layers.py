@@ -61,6 +61,7 @@ SCRIPTS = {
 
 class Page(LessonPage):
     SCRIPTS = SCRIPTS
+    LAYERS = LAYERS
 
     def __init__(self, host) -> None:
         super().__init__(host)
@@ -128,8 +129,9 @@ class Page(LessonPage):
         gl.activeTexture(gl.TEXTURE0)
         gl.bindTexture(gl.TEXTURE_2D, self.texture)
         gl.uniform1i(p.uSampler, 0)
-        for layer in range(LAYERS):  # back (z = 0.9) to front (z = -0.9)
-            k = layer / (LAYERS - 1)
+        layers = self.LAYERS
+        for layer in range(layers):  # back (z = 0.9) to front (z = -0.9)
+            k = layer / (layers - 1)
             gl.uniform1f(p.uDepth, 0.9 - 1.8 * k)
             gl.uniform2f(p.uScale, 1.0 + 0.5 * k, 1.0 + 0.5 * k)
             gl.uniform2f(p.uScroll, self.scroll * (1 + layer), 0.37 * layer)
