@@ -20,8 +20,6 @@ import math
 import os
 import threading
 import warnings
-from collections.abc import Iterator
-from contextlib import contextmanager
 from time import monotonic
 from typing import Any
 
@@ -70,40 +68,53 @@ class _Ledger:
         self.owner = owner
 
 
-@contextmanager
-def budget(seconds: float | None = None, owner: Any = None) -> Iterator[None]:
+class budget:  # noqa: N801 - used as a function: ``with watchdog.budget(owner=call):``
     """Give the draw done inside the block ``seconds`` of shading (default:
     ``draw_timeout()``).  Only time inside ``shading()`` blocks is charged -- not
     rasterization, nor Numba compiling a kernel on first use.  A nested budget (a draw that
-    flushes earlier deferred draws) is the inner draw's own; the outer is not charged."""
-    allowance = draw_timeout() if seconds is None else float(seconds)
-    outer = getattr(_local, "ledger", None)
-    _local.ledger = _Ledger(allowance, owner)
-    try:
-        yield
-    finally:
-        _local.ledger = outer
+    flushes earlier deferred draws) is the inner draw's own; the outer is not charged.
+
+    A class rather than a generator context manager: it is entered once per draw call and
+    twice per shading call, where ``contextlib``'s generator machinery cost several us."""
+
+    __slots__ = ("_ledger", "_outer")
+
+    def __init__(self, seconds: float | None = None, owner: Any = None) -> None:
+        allowance = draw_timeout() if seconds is None else float(seconds)
+        self._ledger = _Ledger(allowance, owner)
+        self._outer = None
+
+    def __enter__(self) -> None:
+        self._outer = getattr(_local, "ledger", None)
+        _local.ledger = self._ledger
+
+    def __exit__(self, *exc: object) -> None:
+        _local.ledger = self._outer
 
 
-@contextmanager
-def shading() -> Iterator[None]:
+class shading:  # noqa: N801 - used as a function: ``with watchdog.shading():``
     """Charge the block (one vertex or fragment shading call) to the armed budget; raises
     ``ShaderTimeout`` at once if the budget is already spent (a check between chunks)."""
-    ledger = getattr(_local, "ledger", None)
-    if ledger is None:
-        yield
-        return
-    remaining = ledger.allowance - ledger.spent
-    if remaining <= 0:
-        raise ShaderTimeout(ledger.allowance, ledger.owner)
-    saved = getattr(_local, "deadline", None)
-    start = monotonic()
-    _local.deadline = start + remaining
-    try:
-        yield
-    finally:
-        ledger.spent += monotonic() - start
-        _local.deadline = saved
+
+    __slots__ = ("_ledger", "_saved", "_start")
+
+    def __enter__(self) -> None:
+        ledger = self._ledger = getattr(_local, "ledger", None)
+        if ledger is None:
+            return
+        remaining = ledger.allowance - ledger.spent
+        if remaining <= 0:
+            raise ShaderTimeout(ledger.allowance, ledger.owner)
+        self._saved = getattr(_local, "deadline", None)
+        self._start = start = monotonic()
+        _local.deadline = start + remaining
+
+    def __exit__(self, *exc: object) -> None:
+        ledger = self._ledger
+        if ledger is None:
+            return
+        ledger.spent += monotonic() - self._start
+        _local.deadline = self._saved
 
 
 def deadline() -> float | None:
