@@ -6,6 +6,7 @@ import re
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 HERE = Path(__file__).resolve().parent
@@ -122,3 +123,35 @@ def test_rounds_pool_frame_times():
     assert [r["scene"] for r in out["results"]] == ["lesson01", "lesson02"]
     assert bench_lessons.add_mesa_results(out, {"driver": "softpipe", "skipped": "x"}) is out
     assert bench_lessons.add_mesa_results(None, other) is other
+
+
+def test_extra_scene_names_and_llvmpipe_runs() -> None:
+    assert bench_lessons.check_scene_name("blend") == "blend"
+    assert bench_lessons.check_scene_name("drawcalls") == "drawcalls"
+    ns = bench_lessons.argparse.Namespace(drivers=["llvmpipe", "softpipe"], lp_threads=[0, 2])
+    assert bench_lessons.mesa_runs(ns) == [("llvmpipe", "llvmpipe", 0),
+                                           ("lp-2thr", "llvmpipe", 2),
+                                           ("softpipe", "softpipe", 0)]  # fmt: skip
+
+
+def test_tiny_quads_draw_their_colours() -> None:
+    """Each of the draw-call scene's draws lands its own 2x2 quad: quad k=1 (column 1, row 0)
+    has colour (1/7, 1/5, 1/3) at alpha 0.75 added to black, in 8-bit unorm."""
+    from scene_tiny_quads import QuadScene
+
+    from pywebgl import Canvas
+
+    gl = Canvas(500, 500).getContext("webgl", {"antialias": False,
+                                               "preserveDrawingBuffer": True})  # fmt: skip
+    scene = QuadScene(gl)
+    scene.bind()
+    scene.draw_quads(3)
+    buf = np.zeros((500, 500, 4), np.uint8)
+    gl.readPixels(0, 0, 500, 500, gl.RGBA, gl.UNSIGNED_BYTE, buf)
+    assert gl.getError() == gl.NO_ERROR
+    lit = np.argwhere(buf[..., 3] > 0)
+    assert len(lit) == 3 * 4  # three quads of 2x2 pixels
+    # quad 1's lower-left pixel: x = (-0.98 + 0.049 + 1) * 250, y = (-0.98 + 1) * 250
+    x, y = int((-0.98 + 0.049 + 1) * 250 + 0.5), int(0.02 * 250 + 0.5)
+    want = np.round(np.array([1 / 7, 1 / 5, 1 / 3, 0.75]) * 0.75 * 255)  # SRC_ALPHA, ONE
+    assert np.abs(buf[y, x].astype(int) - want).max() <= 1, (buf[y, x], want)
