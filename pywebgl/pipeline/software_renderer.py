@@ -211,6 +211,7 @@ class SoftwareRenderer:
         self._rows: tuple | None = None  # per-row extents of the compiled resolve
         self._stamp: np.ndarray | None = None  # int32 image for _distinct
         self._sampler_cache: dict = {}
+        self._views: TargetViews | None = None  # the last draw's, reused for the same storage
         self.stats = {"draws": 0, "fragments_rasterized": 0, "fragments_shaded": 0}
 
     # -- Renderer protocol ------------------------------------------------------------------
@@ -270,6 +271,19 @@ class SoftwareRenderer:
         self._rows = None
         self._stamp = None
         self._sampler_cache.clear()
+        self._views = None
+
+    def _target_views(self, target: RenderTarget) -> TargetViews:
+        """The flat views of ``target``'s attachments: the previous draw's when ``target``
+        is the same storage (the API builds a new RenderTarget per call; a run of draws into
+        one framebuffer then builds its views once).  Targets of the general colour path
+        (draw buffers, float, sRGB: ``multi()``) get fresh views."""
+        v = self._views
+        if v is not None and _same_storage(v.target, target):
+            return v
+        v = TargetViews(target)
+        self._views = None if v.multi else v
+        return v
 
     def _timed_out(self, exc: ShaderTimeout) -> None:
         """A draw's shading ran past its time budget (``pywebgl.glsl.watchdog``): drop every
@@ -344,7 +358,7 @@ class SoftwareRenderer:
         # 6-8. rasterize, shade, per-fragment operations
         exe = call.executable
         quads = needs_quads(exe, call.textures)
-        views = TargetViews(target)
+        views = self._target_views(target)
         ctx = _DrawContext(call, setup, win, vb.varyings, samplers, quads, views, rect)
         key_mode = self._resolve_mode(call, views)
         if key_mode == "never":
@@ -1036,6 +1050,14 @@ class SoftwareRenderer:
         for r0, r1 in zip(bounds[:-1], bounds[1:], strict=False):
             i = by_rank[r0:r1]
             apply_fragment_ops(ctx.views, state, pix[i], zq[i], front[i], color[i], write)
+
+
+def _same_storage(a: RenderTarget, b: RenderTarget) -> bool:
+    """Whether two single-output targets are the same arrays with the same formats."""
+    return (a.color is b.color and a.depth is b.depth and a.stencil is b.stencil
+            and a.width == b.width and a.height == b.height and a.depth_bits == b.depth_bits
+            and a.stencil_bits == b.stencil_bits and a.color_format == b.color_format
+            and a.is_default == b.is_default and not b.draw_buffers)  # fmt: skip
 
 
 def disjoint_primitives(setup: PrimitiveSetup, win: WindowVertices) -> bool:

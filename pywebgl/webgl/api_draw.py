@@ -336,12 +336,19 @@ class DrawAPI:
             return False
         return True
 
-    @staticmethod
-    def _active_locations(link: Any) -> list[int]:
+    def _active_locations(self: Any, link: Any) -> list[int]:
+        """The attribute locations the linked program reads (matrices take several).  A
+        program's LinkResult does not change after its link (a relink makes a new one), so
+        the list is computed once per program switch, not at each of a draw's checks."""
+        cached = self._active_locs_cache
+        if cached is not None and cached[0] is link:
+            return cached[1]
         locs: list[int] = []
         for a in link.attributes:
             locs.extend(range(a.location, a.location + max(a.locations_used, 1)))
-        return [loc for loc in locs if 0 <= loc < limits.MAX_VERTEX_ATTRIBS]
+        out = [loc for loc in locs if 0 <= loc < limits.MAX_VERTEX_ATTRIBS]
+        self._active_locs_cache = (link, out)
+        return out
 
     def _check_attrib_ranges(
         self: Any, prepared: tuple, last_vertex: int, fn: str, instances: int = 1

@@ -125,6 +125,7 @@ class WebGLRenderingContext(
         self._call_failed = False
         self._next_id = 1
         self._draw_counter = 0
+        self._active_locs_cache: tuple | None = None  # (LinkResult, its attribute locations)
         self._enabled_extensions: set[str] = set()
         self._extension_objects: dict[str, object] = {}
         self._objects: weakref.WeakSet = weakref.WeakSet()  # invalidated on loss
