@@ -11,10 +11,7 @@ from typing import Any
 import numpy as np
 
 from pywebgl import limits
-from pywebgl.webgl import draw_buffers as DB
 from pywebgl.webgl import enums as E
-from pywebgl.webgl import fixed_function_extensions as X
-from pywebgl.webgl import texel_formats as TF
 from pywebgl.webgl import validate as V
 
 
@@ -169,22 +166,12 @@ class ParameterAPI:
             and self._extension_enabled("OES_standard_derivatives")
         ):
             return self._hints.fragment_shader_derivative
-        if p == TF.MAX_TEXTURE_MAX_ANISOTROPY_EXT and self._extension_enabled(TF.ANISOTROPIC):
-            return TF.MAX_ANISOTROPY
         for ext in self._extension_objects.values():  # pnames an enabled extension adds
-            added = getattr(ext, "_parameters", None)
-            if added and p in added:
+            added = ext._parameters
+            if p in added:
                 return added[p](self)
-        found, value = DB.parameter(self, p)
-        if found:
-            return value
-        if p == E.VERTEX_ARRAY_BINDING_OES and self._extension_enabled("OES_vertex_array_object"):
-            return self._vertex_array_binding
         getter = PARAMETERS.get(p)
         if getter is None:
-            found, value = X.parameter(self, p)  # fixed-function extension state
-            if found:
-                return value
             self._error(E.INVALID_ENUM, f"getParameter: unknown pname {E.enum_name(p)}")
             return None
         return getter(self)

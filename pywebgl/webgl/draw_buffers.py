@@ -52,18 +52,16 @@ def draw_buffer(ctx: Any, i: int) -> int:
     return bufs[i] if i < len(bufs) else E.NONE
 
 
-def parameter(ctx: Any, pname: int) -> tuple[bool, Any]:
-    """(True, value) for the extension's getParameter pnames when enabled, else (False, None)."""
-    if not enabled(ctx):
-        return False, None
-    if pname == MAX_DRAW_BUFFERS:
-        return True, limits.MAX_DRAW_BUFFERS
-    if pname == MAX_COLOR_ATTACHMENTS:
-        return True, limits.MAX_COLOR_ATTACHMENTS
-    i = pname - DRAW_BUFFER0
-    if 0 <= i < limits.MAX_DRAW_BUFFERS:
-        return True, draw_buffer(ctx, i)
-    return False, None
+def _draw_buffer_reader(i: int) -> Any:
+    return lambda ctx: draw_buffer(ctx, i)
+
+
+# The getParameter pnames the extension adds (its object's ``_parameters``).
+PARAMETERS: dict[int, Any] = {
+    MAX_DRAW_BUFFERS: lambda ctx: limits.MAX_DRAW_BUFFERS,
+    MAX_COLOR_ATTACHMENTS: lambda ctx: limits.MAX_COLOR_ATTACHMENTS,
+    **{DRAW_BUFFER0 + i: _draw_buffer_reader(i) for i in range(limits.MAX_DRAW_BUFFERS)},
+}
 
 
 def draw_buffers_webgl(ctx: Any, buffers: Sequence[int]) -> None:

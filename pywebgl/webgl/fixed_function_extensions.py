@@ -58,13 +58,14 @@ def capability(ctx: Any, cap: int) -> str | None:
     return entry[1]
 
 
-def parameter(ctx: Any, pname: int) -> tuple[bool, Any]:
-    """(True, value) for an extension pname enabled on ``ctx``, else (False, None)."""
-    entry = PARAMETERS.get(pname)
-    if entry is None or not ctx._extension_enabled(entry[0]):
-        return False, None
-    _, attr, kind = entry
-    return True, kind(getattr(ctx._fixed, attr))
+def parameters_of(extension: str) -> dict[int, Any]:
+    """The getParameter pnames ``extension`` adds, as its object's ``_parameters``."""
+
+    def reader(attr: str, kind: type) -> Any:
+        return lambda ctx: kind(getattr(ctx._fixed, attr))
+
+    return {pname: reader(attr, kind)
+            for pname, (ext, attr, kind) in PARAMETERS.items() if ext == extension}
 
 
 def blend_equation_allowed(ctx: Any, mode: int) -> bool:

@@ -43,7 +43,11 @@ class ExtensionObject:
 
     Subclasses hold the extension's constants as class attributes and its methods as plain
     methods, which report errors through ``self._gl._error`` as the context's own do.
+    ``_parameters`` maps the getParameter pnames the extension adds to ``fn(ctx) -> value``;
+    ``ParameterAPI.getParameter`` answers them while the extension is enabled.
     """
+
+    _parameters: dict[int, Any] = {}
 
     def __init__(self, gl: Any) -> None:
         self._gl = gl

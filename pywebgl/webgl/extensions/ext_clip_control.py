@@ -12,6 +12,7 @@ from pywebgl.webgl.extensions import Extension, ExtensionObject
 
 
 class EXT_clip_control(ExtensionObject):  # noqa: N801 - the extension's WebGL name
+    _parameters = X.parameters_of("EXT_clip_control")
     LOWER_LEFT_EXT = X.LOWER_LEFT_EXT
     UPPER_LEFT_EXT = X.UPPER_LEFT_EXT
     NEGATIVE_ONE_TO_ONE_EXT = X.NEGATIVE_ONE_TO_ONE_EXT

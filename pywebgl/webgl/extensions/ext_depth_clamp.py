@@ -9,6 +9,7 @@ from pywebgl.webgl.extensions import Extension, ExtensionObject
 
 
 class EXT_depth_clamp(ExtensionObject):  # noqa: N801 - the extension's WebGL name
+    _parameters = X.parameters_of("EXT_depth_clamp")
     DEPTH_CLAMP_EXT = X.DEPTH_CLAMP_EXT
 
 

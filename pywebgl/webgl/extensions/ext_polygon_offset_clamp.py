@@ -11,6 +11,7 @@ from pywebgl.webgl.extensions import Extension, ExtensionObject
 
 
 class EXT_polygon_offset_clamp(ExtensionObject):  # noqa: N801 - the extension's WebGL name
+    _parameters = X.parameters_of("EXT_polygon_offset_clamp")
     POLYGON_OFFSET_CLAMP_EXT = X.POLYGON_OFFSET_CLAMP_EXT
 
     def polygonOffsetClampEXT(self, factor: float, units: float, clamp: float) -> None:

@@ -12,6 +12,7 @@ from pywebgl.webgl.extensions import Extension, ExtensionObject
 class EXT_texture_filter_anisotropic(ExtensionObject):  # noqa: N801 - the extension's name
     TEXTURE_MAX_ANISOTROPY_EXT = TF.TEXTURE_MAX_ANISOTROPY_EXT
     MAX_TEXTURE_MAX_ANISOTROPY_EXT = TF.MAX_TEXTURE_MAX_ANISOTROPY_EXT
+    _parameters = {TF.MAX_TEXTURE_MAX_ANISOTROPY_EXT: lambda ctx: TF.MAX_ANISOTROPY}
 
 
 EXTENSION = Extension("EXT_texture_filter_anisotropic", EXT_texture_filter_anisotropic)

@@ -39,6 +39,7 @@ def buffer_referenced(gl: Any, buffer: WebGLBuffer) -> bool:
 
 class OES_vertex_array_object(ExtensionObject):  # noqa: N801 - the extension's WebGL name
     VERTEX_ARRAY_BINDING_OES = E.VERTEX_ARRAY_BINDING_OES
+    _parameters = {E.VERTEX_ARRAY_BINDING_OES: lambda ctx: ctx._vertex_array_binding}
 
     def createVertexArrayOES(self) -> WebGLVertexArrayObjectOES:
         gl = self._gl

@@ -14,6 +14,7 @@ from pywebgl.webgl.extensions import Extension, ExtensionObject
 class WEBGL_draw_buffers(ExtensionObject):  # noqa: N801 - the extension's WebGL name
     MAX_COLOR_ATTACHMENTS_WEBGL = DB.MAX_COLOR_ATTACHMENTS
     MAX_DRAW_BUFFERS_WEBGL = DB.MAX_DRAW_BUFFERS
+    _parameters = DB.PARAMETERS
 
     def drawBuffersWEBGL(self, buffers: Sequence[int]) -> None:
         gl = self._live()

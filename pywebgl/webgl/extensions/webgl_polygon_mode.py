@@ -13,6 +13,7 @@ from pywebgl.webgl.extensions import Extension, ExtensionObject
 
 
 class WEBGL_polygon_mode(ExtensionObject):  # noqa: N801 - the extension's WebGL name
+    _parameters = X.parameters_of("WEBGL_polygon_mode")
     POLYGON_MODE_WEBGL = X.POLYGON_MODE_WEBGL
     POLYGON_OFFSET_LINE_WEBGL = X.POLYGON_OFFSET_LINE_WEBGL
     LINE_WEBGL = X.LINE_WEBGL
