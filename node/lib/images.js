@@ -8,7 +8,9 @@
 //    returns pixels or undefined),
 //  * ImageData-like: {width, height, data} with data a Uint8ClampedArray or Uint8Array.
 // Pixels are {width, height, data}: straight (non-premultiplied) RGBA, top row first.  Python
-// applies UNPACK_FLIP_Y_WEBGL, UNPACK_PREMULTIPLY_ALPHA_WEBGL and the format conversion.
+// applies UNPACK_FLIP_Y_WEBGL, UNPACK_PREMULTIPLY_ALPHA_WEBGL and the format conversion,
+// except to pixels marked {asGiven: true} (an ImageBitmap's: already oriented and
+// premultiplied or not as it was created), which only get the format conversion.
 
 const { bufferClass } = require('./convert')
 
@@ -48,7 +50,9 @@ function sourceArg (s, src, name) {
   }
   const d = px.data
   const bytes = new Uint8Array(d.buffer, d.byteOffset, w * h * 4)
-  return `[${s.bridge.blob(bytes, 2)},${w},${h}]`
+  // an ImageBitmap's pixels are uploaded as given (WebGL 1.0 section 5.14.8: no unpack flip,
+  // premultiply or colour conversion)
+  return `[${s.bridge.blob(bytes, 2)},${w},${h}${px.asGiven ? ',1' : ''}]`
 }
 
 // Whether `src` converts to the IDL's TexImageSource, without reading its pixels: what a lost

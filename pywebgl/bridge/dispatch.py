@@ -25,6 +25,7 @@ from pywebgl.bridge import wire
 from pywebgl.bridge.ext_calls import OP_EXT_METHOD, ExtensionCalls
 from pywebgl.webgl import idl
 from pywebgl.webgl.canvas import Canvas
+from pywebgl.webgl.image_bitmap import ImageBitmap
 from pywebgl.webgl.objects import WebGLActiveInfo, WebGLShaderPrecisionFormat
 from pywebgl.webgl.timer_queries import task_boundary
 
@@ -423,11 +424,14 @@ def _apply(steps: list[tuple[int, Callable[..., Any]]], args: list[Any], blobs: 
 
 
 def _image_source(value: Any, blobs: list[Any]) -> Any:
-    """A TexImageSource: ``[blob, width, height]``, straight RGBA rows top-down."""
+    """A TexImageSource: ``[blob, width, height]``, straight RGBA rows top-down, or
+    ``[blob, width, height, 1]`` for an ImageBitmap (uploaded as given, no unpack flip or
+    premultiply: WebGL 1.0 section 5.14.8)."""
     if value is None:
         return None
-    blob, width, height = value
-    return wire.blob_array(*blobs[blob]).reshape(int(height), int(width), 4)
+    blob, width, height, *bitmap = value
+    rgba = wire.blob_array(*blobs[blob]).reshape(int(height), int(width), 4)
+    return ImageBitmap(rgba) if bitmap and bitmap[0] else rgba
 
 
 def _read_pixels(method: Callable[..., Any], args: list[Any], blobs: list[Any]) -> Any:

@@ -7,6 +7,7 @@ from __future__ import annotations
 from pywebgl.webgl.canvas import Canvas
 from pywebgl.webgl.context import WebGLRenderingContext
 from pywebgl.webgl.errors import WebGLDebugError
+from pywebgl.webgl.image_bitmap import ImageBitmap
 from pywebgl.webgl.objects import (
     WebGLActiveInfo,
     WebGLBuffer,
@@ -22,6 +23,7 @@ from pywebgl.webgl.objects import (
 
 __all__ = [
     "Canvas",
+    "ImageBitmap",
     "WebGLActiveInfo",
     "WebGLBuffer",
     "WebGLDebugError",

@@ -18,6 +18,7 @@ from pywebgl.webgl import formats as F
 from pywebgl.webgl import texel_formats as TF
 from pywebgl.webgl import validate as V
 from pywebgl.webgl.compressed import FORMATS as COMPRESSED_FORMATS
+from pywebgl.webgl.image_bitmap import bitmap_sources_as_given
 from pywebgl.webgl.objects import TextureLevel, WebGLTexture
 
 _PIXEL_STORE_BOOLS = {
@@ -296,6 +297,7 @@ class TextureAPI:
         return np.ascontiguousarray(rgba)
 
     # -- texImage2D / texSubImage2D ---------------------------------------------------------
+    @bitmap_sources_as_given
     def texImage2D(self: Any, target: int, level: int, internalformat: int, *args: Any) -> None:
         """``texImage2D(target, level, internalformat, width, height, border, format, type,
         pixels)`` or ``texImage2D(target, level, internalformat, format, type, source)``."""
@@ -361,6 +363,7 @@ class TextureAPI:
         self._flush_renderer()  # deferred draws may sample or render into the old image
         tex._faces[tex._face_index(t)][lvl] = TextureLevel(w, h, f, ty, data, stencil)
 
+    @bitmap_sources_as_given
     def texSubImage2D(self: Any, target: int, level: int, xoffset: int, yoffset: int,
                       *args: Any) -> None:  # fmt: skip
         """``texSubImage2D(target, level, xoffset, yoffset, width, height, format, type,
