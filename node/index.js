@@ -58,19 +58,21 @@ function createContext (width, height, options, host) {
 }
 
 // Ask Python to decode image file bytes (PNG, JPEG, GIF, ...) with Pillow:
-// {width, height, data: Uint8Array straight RGBA, top row first}; throws Error if it cannot.
-function decodeImage (bytes) {
+// {width, height, data: Uint8Array straight RGBA, top row first, svg: true for an SVG};
+// throws Error if it cannot. `size` ({width, height}) rasterizes an SVG at that size.
+function decodeImage (bytes, size) {
   const { bufferClass, bytesOf } = require('./lib/convert')
   const cls = bufferClass(bytes)
   if (cls === null) throw new TypeError('decodeImage needs an ArrayBuffer or a typed array')
   const bridge = getBridge()
   const [view] = bytesOf(bytes, cls)
   const blob = bridge.blob(view, 2)
-  bridge.text += `,-6,${blob}`
+  const sized = size && size.width > 0 && size.height > 0
+  bridge.text += `,-6,${blob}` + (sized ? `,${size.width >>> 0},${size.height >>> 0}` : ',0,0')
   const r = bridge.send(true)
   if (!r) throw new Error(`decodeImage: ${bridge.deathReason}`)
   if (r.r.error) throw new Error(r.r.error)
-  return { width: r.r.w, height: r.r.h, data: new Uint8Array(bridge.replyBlobs[r.r.px]) }
+  return { width: r.r.w, height: r.r.h, data: new Uint8Array(bridge.replyBlobs[r.r.px]), svg: Boolean(r.r.svg) }
 }
 
 module.exports = createContext

@@ -97,6 +97,11 @@ test('an <img> without pixels and a <video> are TexImageSources of 0x0 pixels', 
     { complete: true, pass: 5, fail: 0, skip: 0, error: null });
 });
 
+test('an SVG <img> (data: URL) is drawn at its natural size, then at its width/height attributes', () => {
+  assert.deepEqual(run('pages/svg-image.html').result,
+    { complete: true, pass: 5, fail: 0, skip: 0, error: null });
+});
+
 test("canvas.toDataURL('image/jpeg') is a JPEG of the bitmap on black; other types give PNG",
   { skip: bridgePackage() ? false : 'needs the pywebgl Node package (node/index.js) to decode' },
   () => {

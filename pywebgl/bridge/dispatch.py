@@ -36,7 +36,7 @@ OP_TASK_BOUNDARY = -10  # the Node event loop turned (timer query results become
 OP_PRESENT = -11  # the window composited the canvas (Canvas.present, WebGL 1.0 section 2.2)
 OP_ARITY = {
     OP_SELECT: 1, OP_CREATE: 4, OP_RESIZE: 2, OP_DESTROY: 0,
-    OP_EXT_CALL: 3, OP_DECODE_IMAGE: 1, OP_READ_CANVAS: 0, OP_RELEASE: 1,
+    OP_EXT_CALL: 3, OP_DECODE_IMAGE: 3, OP_READ_CANVAS: 0, OP_RELEASE: 1,
     OP_TASK_BOUNDARY: 0, OP_PRESENT: 0,
 }  # fmt: skip
 
@@ -206,7 +206,9 @@ class Session:
         if code == OP_DECODE_IMAGE:
             from pywebgl.bridge.images import decode_image
 
-            return decode_image(bytes(blobs[args[0]][1]))
+            # [blob, width, height]: an SVG rasterized at that size, 0 x 0 = its natural size
+            width, height = int(args[1]) or None, int(args[2]) or None
+            return decode_image(bytes(blobs[args[0]][1]), width, height)
         if code == OP_READ_CANVAS:
             canvas = self.canvases.get(ctx_id)
             if canvas is None:

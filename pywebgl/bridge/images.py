@@ -1,4 +1,5 @@
-"""Utility work the Node side asks Python for: decoding image files with Pillow."""
+"""Utility work the Node side asks Python for: decoding image files with Pillow (SVG with
+``svg.py``)."""
 
 from __future__ import annotations
 
@@ -9,11 +10,22 @@ import numpy as np
 from pywebgl.bridge.wire import Pixels
 
 
-def decode_image(data: bytes) -> Pixels | dict[str, str]:
+def decode_image(data: bytes, width: int | None = None,
+                 height: int | None = None) -> Pixels | dict[str, str]:
     """PNG/JPEG/GIF/... bytes -> straight RGBA pixels, top row first (the first frame of an
-    animation); ``{"error": message}`` when Pillow cannot read them."""
+    animation); ``{"error": message}`` when Pillow cannot read them. An SVG is rasterized
+    (``svg.rasterize_svg``) at its natural size or at ``width`` x ``height`` when given (an SVG
+    with no natural size is 0x0 without them); its pixels carry ``"svg": true``."""
     from PIL import Image, UnidentifiedImageError
 
+    from pywebgl.bridge.svg import SvgError, looks_like_svg, rasterize_svg
+
+    if looks_like_svg(data):
+        try:
+            rgba = rasterize_svg(data, width, height)
+        except SvgError as exc:
+            return {"error": f"cannot decode SVG image: {exc}"}
+        return Pixels(rgba, {"w": int(rgba.shape[1]), "h": int(rgba.shape[0]), "svg": True})
     try:
         with Image.open(io.BytesIO(data)) as image:
             rgba = np.asarray(image.convert("RGBA"), dtype=np.uint8)

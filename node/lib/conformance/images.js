@@ -47,7 +47,11 @@ function installImages(window) {
   // An <img> with nothing decoded (no src, loading, broken) and a <video> (jsdom plays none)
   // are still TexImageSources: texImage2D gets 0x0 pixels from them, as in the page runtime,
   // never a TypeError (conformance more/quickCheckAPI passes both and expects no exception).
-  proto[PIXELS] = function imagePixels() { return this[DECODED] || noPixels(); };
+  proto[PIXELS] = function imagePixels() {
+    const decoded = this[DECODED];
+    if (decoded && decoded.svgBytes) return svgAtElementSize(this, decoded);
+    return decoded || noPixels();
+  };
   if (typeof window.HTMLVideoElement === 'function') {
     window.HTMLVideoElement.prototype[PIXELS] = noPixels;
   }
@@ -81,6 +85,8 @@ function loadImage(window, img) {
       const decoded = decodeImage(bytes);
       img[DECODED] = { width: decoded.width, height: decoded.height,
         data: new Uint8ClampedArray(decoded.data.buffer, decoded.data.byteOffset, decoded.data.length) };
+      // An SVG is drawn at the element's size when it is used (it has no pixel grid).
+      if (decoded.svg) img[DECODED].svgBytes = bytes;
     } catch (decodeError) {
       fire('error');
       return;
@@ -89,11 +95,31 @@ function loadImage(window, img) {
   });
 }
 
+// An SVG image as a TexImageSource is drawn at the element's width/height attributes (its
+// layout size, as browsers rasterize SVG: conformance texture-upload-size), else at its
+// natural size; one with no natural size (only a viewBox) is 0x0 until both are set. One
+// raster per size is kept.
+function svgAtElementSize(img, decoded) {
+  const width = img.hasAttribute('width') ? img.width : decoded.width;
+  const height = img.hasAttribute('height') ? img.height : decoded.height;
+  if (!width || !height) return noPixels();
+  if (width === decoded.width && height === decoded.height) return decoded;
+  const key = `${width}x${height}`;
+  if (!decoded.sized || decoded.sized.key !== key) {
+    const raster = decodeImage(decoded.svgBytes, { width, height });
+    decoded.sized = { key, width: raster.width, height: raster.height,
+      data: new Uint8ClampedArray(raster.data.buffer, raster.data.byteOffset, raster.data.length) };
+  }
+  return decoded.sized;
+}
+
 // A function reading the image's bytes (node-style callback), or null for a URL we cannot load.
+// data: URLs are base64 or percent-encoded text (RFC 2397).
 function imageReader(url) {
-  const data = /^data:[^,]*;base64,(.*)$/s.exec(url);
+  const data = /^data:([^,]*),(.*)$/s.exec(url);
   if (data) {
-    const bytes = Buffer.from(data[1], 'base64');
+    const bytes = /;base64$/i.test(data[1]) ? Buffer.from(data[2], 'base64')
+      : Buffer.from(decodeURIComponent(data[2]), 'utf8');
     return (callback) => setImmediate(() => callback(null, bytes));
   }
   if (!url.startsWith('file:')) return null;

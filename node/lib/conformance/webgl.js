@@ -51,9 +51,10 @@ function resizeWebGL(gl, width, height) {
 }
 
 // Decoded RGBA pixels of an image file's bytes (Pillow, through the package).
-function decodeImage(bytes) {
+// `size` ({width, height}) rasterizes an SVG at that size.
+function decodeImage(bytes, size) {
   if (!bridgePackage()) throw new Error('image decoding needs the pywebgl Node package (node/index.js)');
-  return new GLAdapter(() => {}).decodeImage(bytes);
+  return new GLAdapter(() => {}).decodeImage(bytes, undefined, size);
 }
 
 module.exports = { createWebGL, resizeWebGL, decodeImage, bridgePackage };

@@ -6,7 +6,8 @@
 //  * readDrawingBuffer(gl): {width, height, data} of the default framebuffer, rows top-down;
 //  * present(gl): the canvas composited at the end of a frame (Symbol.for('pywebgl.present'));
 //  * attachPixelSource(proto, pixelsOf): makes elements TexImageSources for texImage2D;
-//  * decodeImage(bytes, url): {width, height, data: RGBA top-down, straight alpha} by Pillow.
+//  * decodeImage(bytes, url, size): {width, height, data: RGBA top-down, straight alpha} by
+//    Pillow (an SVG by pywebgl/bridge/svg.py, at `size` {width, height} when given).
 
 const path = require('node:path');
 const { spawnSync } = require('node:child_process');
@@ -115,10 +116,10 @@ class GLAdapter {
     });
   }
 
-  decodeImage(bytes, url) {
+  decodeImage(bytes, url, size) {
     const pkg = loadPackage();
     if (!pkg || typeof pkg.decodeImage !== 'function') return decodeWithPython(bytes, url);
-    const pixels = pkg.decodeImage(bytes);
+    const pixels = pkg.decodeImage(bytes, size);
     if (bytes.length >= 4 && bytes.toString('latin1', 0, 4) === 'GIF8') clearTransparent(pixels.data);
     return pixels;
   }
