@@ -91,13 +91,14 @@ class FramebufferAPI:
         self._flush_renderer()  # deferred draws may target the old storage
         rb._internal_format, rb._width, rb._height = f, w, h
         rb._color = rb._depth = rb._stencil = None
-        # WebGL 1.0 section 4.1: new storage reads as 0 (alpha-less formats read alpha 1).
+        # WebGL 1.0 section 4.1: new storage reads as the attachments' clear defaults: colour
+        # 0 (alpha-less formats read alpha 1), depth 1.0, stencil 0.
         if f in V.COLOR_RENDERABLE_RB or ext_format is not None:
             rb._color = np.zeros((h, w, 4), dtype=np.float32 if float_rb else np.uint8)
             if _RB_BITS[f][3] == 0:
                 rb._color[..., 3] = 1.0 if float_rb else 255
         if f in (E.DEPTH_COMPONENT16, E.DEPTH_STENCIL):
-            rb._depth = np.zeros((h, w), dtype=np.float32)
+            rb._depth = np.ones((h, w), dtype=np.float32)
         if f in (E.STENCIL_INDEX8, E.DEPTH_STENCIL):
             rb._stencil = np.zeros((h, w), dtype=np.uint8)
 

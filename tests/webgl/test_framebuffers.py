@@ -208,3 +208,17 @@ def test_render_to_texture_and_renderbuffer(gl):
     gl.bindFramebuffer(gl.FRAMEBUFFER, None)
     assert not gl.readPixels(0, 0, 8, 6, gl.RGBA, gl.UNSIGNED_BYTE).any()
     assert np.array_equal(t._faces[0][0].data[0, 0], [51, 102, 153, 255])
+
+
+@pytest.mark.parametrize("fmt", ["DEPTH_COMPONENT16", "DEPTH_STENCIL", "STENCIL_INDEX8"])
+def test_new_renderbuffer_storage_holds_the_clear_defaults(gl, fmt):
+    """WebGL 1.0 section 4.1: new storage is initialised as if cleared with the defaults:
+    depth 1.0 (so a draw at depth 0.5 passes LESS before any clear), stencil 0."""
+    rb = gl.createRenderbuffer()
+    gl.bindRenderbuffer(gl.RENDERBUFFER, rb)
+    gl.clearDepth(0)  # the context's clear value is not what new storage holds
+    gl.renderbufferStorage(gl.RENDERBUFFER, getattr(gl, fmt), 3, 2)
+    if fmt != "STENCIL_INDEX8":
+        assert rb._depth.shape == (2, 3) and np.all(rb._depth == 1.0)
+    if fmt != "DEPTH_COMPONENT16":
+        assert not rb._stencil.any()
