@@ -6,6 +6,7 @@ const { getBridge, bridgePid, BridgeError } = require('./lib/bridge')
 const { WebGLRenderingContext, newContext } = require('./lib/context')
 const { classes } = require('./lib/objects')
 const images = require('./lib/images')
+const videos = require('./lib/videos')
 
 const ATTRIBUTES = {
   alpha: true,
@@ -78,5 +79,9 @@ module.exports.createContext = createContext
 module.exports.WebGLRenderingContext = WebGLRenderingContext
 module.exports.registerImageSource = images.registerImageSource
 module.exports.decodeImage = decodeImage
+module.exports.videoSupport = videos.videoSupport
+module.exports.openVideo = videos.openVideo
+module.exports.videoFrame = videos.videoFrame
+module.exports.closeVideo = videos.closeVideo
 module.exports.bridgePid = bridgePid
 for (const [name, cls] of Object.entries(classes)) module.exports[name] = cls

@@ -23,6 +23,7 @@ import numpy as np
 
 from pywebgl.bridge import wire
 from pywebgl.bridge.ext_calls import OP_EXT_METHOD, ExtensionCalls
+from pywebgl.bridge.videos import Videos
 from pywebgl.webgl import idl
 from pywebgl.webgl.canvas import Canvas
 from pywebgl.webgl.image_bitmap import ImageBitmap
@@ -34,10 +35,11 @@ OP_SELECT, OP_CREATE, OP_RESIZE, OP_DESTROY = -1, -2, -3, -4
 OP_EXT_CALL, OP_DECODE_IMAGE, OP_READ_CANVAS, OP_RELEASE = -5, -6, -7, -8
 OP_TASK_BOUNDARY = -10  # the Node event loop turned (timer query results become available)
 OP_PRESENT = -11  # the window composited the canvas (Canvas.present, WebGL 1.0 section 2.2)
+OP_VIDEO = -12  # <video> files: support, open, frame, close (pywebgl/bridge/videos.py)
 OP_ARITY = {
     OP_SELECT: 1, OP_CREATE: 4, OP_RESIZE: 2, OP_DESTROY: 0,
     OP_EXT_CALL: 3, OP_DECODE_IMAGE: 1, OP_READ_CANVAS: 0, OP_RELEASE: 1,
-    OP_TASK_BOUNDARY: 0, OP_PRESENT: 0,
+    OP_TASK_BOUNDARY: 0, OP_PRESENT: 0, OP_VIDEO: 2,
 }  # fmt: skip
 
 _BUFFER_TYPES = {"AllowSharedBufferSource", "BufferSource", "ArrayBufferView"}
@@ -76,6 +78,7 @@ class Session:
         self._noops: list[Callable[..., Any]] = [_noop] * len(ops)
         self.ext_calls = ExtensionCalls(self)
         self.ext_objects = set(self.ext_calls.table.objects)
+        self.videos = Videos()
 
     # -- handlers built from the IDL -----------------------------------------------------------
     def _converter(self, op: idl.Operation) -> Callable[..., Any] | None:
@@ -207,6 +210,8 @@ class Session:
             from pywebgl.bridge.images import decode_image
 
             return decode_image(bytes(blobs[args[0]][1]))
+        if code == OP_VIDEO:
+            return self.videos.handle(*args)
         if code == OP_READ_CANVAS:
             canvas = self.canvases.get(ctx_id)
             if canvas is None:

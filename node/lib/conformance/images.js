@@ -44,13 +44,10 @@ function installImages(window) {
     get() { return this[DECODED] ? this[DECODED].height : 0; } });
   Object.defineProperty(proto, 'complete', { configurable: true,
     get() { return !this.getAttribute('src') || this[DECODED] !== undefined; } });
-  // An <img> with nothing decoded (no src, loading, broken) and a <video> (jsdom plays none)
-  // are still TexImageSources: texImage2D gets 0x0 pixels from them, as in the page runtime,
-  // never a TypeError (conformance more/quickCheckAPI passes both and expects no exception).
+  // An <img> with nothing decoded (no src, loading, broken) is still a TexImageSource:
+  // texImage2D gets 0x0 pixels from it, as in the page runtime, never a TypeError
+  // (conformance more/quickCheckAPI passes one and expects no exception; <video>: ./video.js).
   proto[PIXELS] = function imagePixels() { return this[DECODED] || noPixels(); };
-  if (typeof window.HTMLVideoElement === 'function') {
-    window.HTMLVideoElement.prototype[PIXELS] = noPixels;
-  }
 
   window.document.addEventListener('DOMContentLoaded', () => {
     for (const img of window.document.querySelectorAll('img[src]')) {

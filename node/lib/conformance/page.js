@@ -14,6 +14,7 @@ const { pathToFileURL, fileURLToPath } = require('url');
 const { JSDOM, ResourceLoader, VirtualConsole } = require('jsdom');
 const { installCanvas } = require('./canvas.js');
 const { installImages } = require('./images.js');
+const { installVideo } = require('./video.js');
 const { installWorkers } = require('./worker.js');
 const { installCompositing } = require('./compositing.js');
 const { bridgePackage } = require('./webgl.js');
@@ -96,6 +97,7 @@ function installWindow(window, reasons, log, report) {
   const { webglContexts } = installCanvas(window, reasons);
   installCompositing(window, webglContexts, report);
   installImages(window);
+  installVideo(window, log);
   installWorkers(window);
 }
 

@@ -6,7 +6,8 @@
 //  * readDrawingBuffer(gl): {width, height, data} of the default framebuffer, rows top-down;
 //  * present(gl): the canvas composited at the end of a frame (Symbol.for('pywebgl.present'));
 //  * attachPixelSource(proto, pixelsOf): makes elements TexImageSources for texImage2D;
-//  * decodeImage(bytes, url): {width, height, data: RGBA top-down, straight alpha} by Pillow.
+//  * decodeImage(bytes, url): {width, height, data: RGBA top-down, straight alpha} by Pillow;
+//  * videoDecoder(): video files decoded by PyAV over the bridge, for <video> (./video.js).
 
 const path = require('node:path');
 const { spawnSync } = require('node:child_process');
@@ -121,6 +122,22 @@ class GLAdapter {
     const pixels = pkg.decodeImage(bytes);
     if (bytes.length >= 4 && bytes.toString('latin1', 0, 4) === 'GIF8') clearTransparent(pixels.data);
     return pixels;
+  }
+
+  // {support, open, frame, close} of the package's video decoding (node/lib/videos.js); without
+  // the package, support() says so and nothing opens.
+  videoDecoder() {
+    const pkg = loadPackage();
+    if (!pkg || typeof pkg.openVideo !== 'function') {
+      const reason = 'video decoding needs the pywebgl Node package (node/index.js)';
+      return {
+        support: () => ({ ok: false, reason }),
+        open: () => { throw new Error(reason); },
+        frame: () => null,
+        close: () => {},
+      };
+    }
+    return { support: pkg.videoSupport, open: pkg.openVideo, frame: pkg.videoFrame, close: pkg.closeVideo };
   }
 }
 

@@ -1,0 +1,35 @@
+'use strict';
+// <video> in the conformance window: the page runtime's media elements (../page/video.js) on
+// the window's real clock and timers, decoding through the pywebgl Node package (PyAV in the
+// Python bridge). Files are local (the pages are file: URLs); a file that does not play fires
+// `error` with a MediaError whose message says why (for a missing PyAV: the pip extra).
+
+const { fileURLToPath } = require('url');
+const { GLAdapter } = require('../page/gl-adapter.js');
+const { installMedia } = require('../page/video.js');
+
+function localPath(url) {
+  if (!url.startsWith('file:')) throw new Error('conformance runner: no network access');
+  return fileURLToPath(url.split(/[?#]/)[0]);
+}
+
+function installVideo(window, log = () => {}) {
+  if (typeof window.HTMLMediaElement !== 'function') return;
+  const reported = new Set();
+  installMedia(window, {
+    decoder: new GLAdapter(() => {}).videoDecoder(),
+    localPath,
+    queueTask: (fn) => window.setTimeout(fn, 0),
+    now: () => window.performance.now(),
+    setTimer: (fn, ms) => window.setTimeout(fn, ms),
+    clearTimer: (handle) => window.clearTimeout(handle),
+    requestFrame: (fn) => window.requestAnimationFrame(fn),
+    report: (message) => {
+      if (reported.has(message)) return;
+      reported.add(message);
+      log(`warn: ${message}`);
+    },
+  });
+}
+
+module.exports = { installVideo };
