@@ -329,7 +329,12 @@ for (const name of ['drawingBufferColorSpace', 'unpackColorSpace']) {
   const key = Symbol(name)
   Object.defineProperty(proto, name, {
     get () { state(this); return this[key] || 'srgb' },
-    set (v) { state(this); this[key] = C.domString(v) },
+    // a PredefinedColorSpace enum: WebIDL ignores the assignment of any other string
+    set (v) {
+      state(this)
+      const value = C.domString(v)
+      if (value === 'srgb' || value === 'display-p3') this[key] = value
+    },
     configurable: true,
     enumerable: true
   })

@@ -34,8 +34,10 @@ function asPixels (src) {
   return null
 }
 
-// The wire text of a TexImageSource argument: "[blob,width,height]"
-function sourceArg (s, src, name) {
+// The wire text of a TexImageSource argument: "[blob,width,height]", then ",1" for pixels
+// uploaded as given, then the context's unpackColorSpace when it is not sRGB (the pixels are
+// sRGB; Python converts them: pywebgl/webgl/color_spaces.py)
+function sourceArg (s, src, name, gl) {
   const px = asPixels(src)
   const what = `Failed to execute '${name}' on 'WebGLRenderingContext'`
   if (!px || typeof px !== 'object') {
@@ -52,7 +54,9 @@ function sourceArg (s, src, name) {
   const bytes = new Uint8Array(d.buffer, d.byteOffset, w * h * 4)
   // an ImageBitmap's pixels are uploaded as given (WebGL 1.0 section 5.14.8: no unpack flip,
   // premultiply or colour conversion)
-  return `[${s.bridge.blob(bytes, 2)},${w},${h}${px.asGiven ? ',1' : ''}]`
+  const space = gl && !px.asGiven ? gl.unpackColorSpace : 'srgb'
+  const tail = space !== 'srgb' ? `,${px.asGiven ? 1 : 0},${JSON.stringify(space)}` : (px.asGiven ? ',1' : '')
+  return `[${s.bridge.blob(bytes, 2)},${w},${h}${tail}]`
 }
 
 // Whether `src` converts to the IDL's TexImageSource, without reading its pixels: what a lost

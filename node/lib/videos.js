@@ -33,8 +33,8 @@ function openVideo (file) {
 
 function videoFrame (id, index) {
   const { reply, bridge } = ask('frame', [id, index])
-  const bytes = bridge.replyBlobs[reply.px]
-  return { width: reply.w, height: reply.h, data: new Uint8ClampedArray(bytes.buffer, bytes.byteOffset, bytes.length) }
+  // a copy: the reply's blobs are views of the bridge's read buffer, which the next reply reuses
+  return { width: reply.w, height: reply.h, data: new Uint8ClampedArray(bridge.replyBlobs[reply.px]) }
 }
 
 function closeVideo (id) {

@@ -26,6 +26,7 @@ from pywebgl.bridge.ext_calls import OP_EXT_METHOD, ExtensionCalls
 from pywebgl.bridge.videos import Videos
 from pywebgl.webgl import idl
 from pywebgl.webgl.canvas import Canvas
+from pywebgl.webgl.color_spaces import convert_from_srgb
 from pywebgl.webgl.image_bitmap import ImageBitmap
 from pywebgl.webgl.objects import WebGLActiveInfo, WebGLShaderPrecisionFormat
 from pywebgl.webgl.timer_queries import task_boundary
@@ -431,12 +432,17 @@ def _apply(steps: list[tuple[int, Callable[..., Any]]], args: list[Any], blobs: 
 def _image_source(value: Any, blobs: list[Any]) -> Any:
     """A TexImageSource: ``[blob, width, height]``, straight RGBA rows top-down, or
     ``[blob, width, height, 1]`` for an ImageBitmap (uploaded as given, no unpack flip or
-    premultiply: WebGL 1.0 section 5.14.8)."""
+    premultiply: WebGL 1.0 section 5.14.8); a fifth item names the context's
+    ``unpackColorSpace`` when it is not sRGB (the pixels are converted to it)."""
     if value is None:
         return None
-    blob, width, height, *bitmap = value
+    blob, width, height, *rest = value
     rgba = wire.blob_array(*blobs[blob]).reshape(int(height), int(width), 4)
-    return ImageBitmap(rgba) if bitmap and bitmap[0] else rgba
+    if rest and rest[0]:
+        return ImageBitmap(rgba)
+    if len(rest) > 1:
+        rgba = convert_from_srgb(rgba, str(rest[1]))
+    return rgba
 
 
 def _read_pixels(method: Callable[..., Any], args: list[Any], blobs: list[Any]) -> Any:

@@ -21,6 +21,7 @@ const { FrameScheduler } = require('./frames');
 const { LocalResourceLoader } = require('./resources');
 const { makeFetch, makeXMLHttpRequest } = require('./xhr');
 const { installImages } = require('./images');
+const { installVideo } = require('./video');
 const { installCanvas } = require('./canvas');
 const { GLAdapter } = require('./gl-adapter');
 const { ActionError, keyEvent, mouseEvent, setControl } = require('./events');
@@ -120,6 +121,7 @@ class Page {
     window.confirm = () => false;
     window.prompt = () => null;
     installImages(window, this, this.adapter);
+    installVideo(window, this, this.adapter);
     installCanvas(window, this, this.adapter, {
       forcedAttributes: this.forcedAttributes,
       defaultSize: this.defaultSize,

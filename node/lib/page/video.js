@@ -526,4 +526,26 @@ function installMedia(window, host) {
   return { MediaError, canPlay };
 }
 
-module.exports = { installMedia, canPlay, frameIndexAt };
+// The page runtime's media elements: the fake clock and its timers and animation frames
+// (FORMAT.md), loads as tasks of the page's queue (so settling finishes them), files through
+// the GL adapter's decoder (an adapter without one: no video plays, and canPlayType says so).
+function installVideo(window, runtime, adapter) {
+  const { resolveLocal } = require('./resources');
+  const reason = 'video decoding is not available (the GL adapter has no videoDecoder)';
+  const decoder = typeof adapter.videoDecoder === 'function' ? adapter.videoDecoder() : {
+    support: () => ({ ok: false, reason }), open: () => { throw new Error(reason); },
+    frame: () => null, close: () => {},
+  };
+  return installMedia(window, {
+    decoder,
+    localPath: (url) => resolveLocal(url, window.document.URL),
+    queueTask: (fn) => runtime.queueResource('video', fn),
+    now: () => window.performance.now(),
+    setTimer: (fn, ms) => window.setTimeout(fn, ms),
+    clearTimer: (handle) => window.clearTimeout(handle),
+    requestFrame: (fn) => window.requestAnimationFrame(fn),
+    report: (message) => runtime.report(message),
+  });
+}
+
+module.exports = { installMedia, installVideo, canPlay, frameIndexAt };
