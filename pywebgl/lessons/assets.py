@@ -20,7 +20,7 @@ from pathlib import Path, PurePosixPath, PureWindowsPath
 from typing import Any
 
 import numpy as np
-from PIL import Image, UnidentifiedImageError
+from PIL import Image, ImageOps, UnidentifiedImageError
 
 from pywebgl.lessons import builtin
 
@@ -234,7 +234,9 @@ def _decode_image(data: bytes, path: Path, name: str) -> Image.Image:
             fmt = im.format
             im.seek(0)  # first frame of an animation, as WebGL uploads
             im.load()
-            rgba = _to_rgba(im)
+            # browsers show (and upload) a photo as its EXIF Orientation tag turns it
+            # (CSS image-orientation: from-image)
+            rgba = _to_rgba(ImageOps.exif_transpose(im) or im)
     except AssetError:
         raise
     except Image.DecompressionBombError:

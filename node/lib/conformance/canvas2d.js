@@ -26,7 +26,10 @@ class ImageData {
     } else {
       const data = dataOrWidth;
       const width = widthOrHeight >>> 0;
-      if (!(data instanceof Uint8ClampedArray)) throw new TypeError('ImageData: data must be a Uint8ClampedArray');
+      // the page's Uint8ClampedArray is its window's, not this module's: compare by class name
+      if (Object.prototype.toString.call(data) !== '[object Uint8ClampedArray]') {
+        throw new TypeError('ImageData: data must be a Uint8ClampedArray');
+      }
       if (width === 0 || data.length % (4 * width) !== 0) throw new RangeError('ImageData: bad width');
       this.width = width;
       this.height = height === undefined ? data.length / (4 * width) : height >>> 0;

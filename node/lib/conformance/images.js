@@ -3,7 +3,8 @@
 // so setting `src` (or parsing <img src>) reads the local file (or a base64 data: URL, as
 // canvas.toDataURL makes), decodes it (Pillow, through the
 // pywebgl Node package) and then fires `load` as a task (or `error` for a missing/undecodable file),
-// with naturalWidth/naturalHeight/width/height/complete set and the pixels behind img[PIXELS].
+// with naturalWidth/naturalHeight/width/height/complete set and the pixels behind img[PIXELS]
+// (a broken image is complete with 0x0 pixels, as HTML has it).
 
 const fs = require('fs');
 const { fileURLToPath } = require('url');
@@ -64,6 +65,7 @@ function loadImage(window, img) {
   img[DECODED] = undefined;
   const fire = (type) => {
     if (img.src !== url) return; // superseded by a later src
+    if (type === 'error') img[DECODED] = null; // broken: complete, with nothing to show
     img.dispatchEvent(new window.Event(type));
   };
   const read = imageReader(url);

@@ -16,7 +16,11 @@ const { installCanvas } = require('./canvas.js');
 const { installImages } = require('./images.js');
 const { installWorkers } = require('./worker.js');
 const { installCompositing } = require('./compositing.js');
-const { bridgePackage } = require('./webgl.js');
+const { bridgePackage, decodeImage } = require('./webgl.js');
+const { readLocal } = require('../page/resources.js');
+const { blobBytes, installBlobReading, makeFetch } = require('../fetch.js');
+const { installCreateImageBitmap } = require('../create-image-bitmap.js');
+const { installImageDecode } = require('../image-element-decode.js');
 
 const WEBGL_CLASSES = ['WebGLRenderingContext', 'WebGLBuffer', 'WebGLFramebuffer',
   'WebGLProgram', 'WebGLRenderbuffer', 'WebGLShader', 'WebGLTexture', 'WebGLUniformLocation',
@@ -96,7 +100,20 @@ function installWindow(window, reasons, log, report) {
   const { webglContexts } = installCanvas(window, reasons);
   installCompositing(window, webglContexts, report);
   installImages(window);
+  installImageBitmaps(window, log);
   installWorkers(window);
+}
+
+// fetch() of file: and data: URLs, Blob reading, createImageBitmap and img.decode(); their
+// promises settle in later tasks (the real event loop: these pages run on real timers).
+function installImageBitmaps(window, log) {
+  const queueTask = (what, fn) => setTimeout(fn, 0);
+  installBlobReading(window);
+  window.fetch = makeFetch(window, { read: (url) => readLocal(url, window.document.URL), queueTask,
+    report: (message) => log(`error: ${message}`) });
+  installCreateImageBitmap(window, { decode: decodeImage, queueTask,
+    blobBytes: (blob) => blobBytes(window, blob) });
+  installImageDecode(window, queueTask);
 }
 
 // "file:line" of the first stack frame inside the suite, relative to `root`.

@@ -19,7 +19,11 @@ const jsdom = require('jsdom');
 const { DEFAULT_EPOCH_MS, DEFAULT_SEED, FakeClock, installDeterminism } = require('./clock');
 const { FrameScheduler } = require('./frames');
 const { LocalResourceLoader } = require('./resources');
-const { makeFetch, makeXMLHttpRequest } = require('./xhr');
+const { makeXMLHttpRequest } = require('./xhr');
+const { blobBytes, installBlobReading, makeFetch } = require('../fetch');
+const { readLocal } = require('./resources');
+const { installCreateImageBitmap } = require('../create-image-bitmap');
+const { installImageDecode } = require('../image-element-decode');
 const { installImages } = require('./images');
 const { installCanvas } = require('./canvas');
 const { GLAdapter } = require('./gl-adapter');
@@ -115,11 +119,18 @@ class Page {
     installDeterminism(window, this.clock, this.seed);
     this.scheduler.install(window);
     window.XMLHttpRequest = makeXMLHttpRequest(window, this);
-    window.fetch = makeFetch(window, this);
+    // fetch, createImageBitmap and img.decode() settle as tasks of the page's queue
+    const queueTask = (what, run) => this.queueResource(what, run);
+    installBlobReading(window);
+    window.fetch = makeFetch(window, { read: (url) => readLocal(url, window.document.URL), queueTask,
+      report: (message) => this.report(message) });
     window.alert = (message) => this.log(`alert: ${message}`);
     window.confirm = () => false;
     window.prompt = () => null;
     installImages(window, this, this.adapter);
+    installImageDecode(window, queueTask);
+    installCreateImageBitmap(window, { decode: (bytes) => this.adapter.decodeImage(bytes, 'Blob'), queueTask,
+      blobBytes: (blob) => blobBytes(window, blob) });
     installCanvas(window, this, this.adapter, {
       forcedAttributes: this.forcedAttributes,
       defaultSize: this.defaultSize,

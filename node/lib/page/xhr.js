@@ -1,6 +1,6 @@
 'use strict';
-// XMLHttpRequest and fetch() for local files (the lessons load world.txt, Teapot.json and
-// macbook.json this way).  A request completes as a task of the page's task queue (so it has
+// XMLHttpRequest for local files (the lessons load world.txt, Teapot.json and macbook.json
+// this way; fetch() is ../fetch.js).  A request completes as a task of the page's task queue (so it has
 // finished before the scenario's first action, with the clock frozen); a file that is missing
 // or a URL that is not local completes with a network error (status 0, readyState 4, `error`
 // event), and the reason is reported on stderr.
@@ -11,17 +11,7 @@
 // inside send().
 
 const { readLocal } = require('./resources');
-
-const TYPES = {
-  '.json': 'application/json', '.txt': 'text/plain', '.html': 'text/html', '.js': 'text/javascript',
-  '.png': 'image/png', '.gif': 'image/gif', '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg',
-  '.glsl': 'text/plain', '.vert': 'text/plain', '.frag': 'text/plain', '.obj': 'text/plain',
-};
-
-function contentType(url) {
-  const match = /(\.[A-Za-z0-9]+)(?:[?#].*)?$/.exec(url);
-  return (match && TYPES[match[1].toLowerCase()]) || 'application/octet-stream';
-}
+const { contentType } = require('../fetch');
 
 function makeXMLHttpRequest(window, runtime) {
   const { Event, ProgressEvent } = window;
@@ -202,51 +192,4 @@ function makeXMLHttpRequest(window, runtime) {
   return XMLHttpRequest;
 }
 
-// fetch(url) of a local file: a Promise of a small Response (ok, status, url, headers.get,
-// text(), json(), arrayBuffer()), resolved as a task of the page; a network error rejects
-// with a TypeError as fetch does.
-function makeFetch(window, runtime) {
-  class Response {
-    constructor(bytes, url) {
-      this._bytes = bytes;
-      this.url = url;
-      this.ok = true;
-      this.status = 200;
-      this.statusText = 'OK';
-      this.redirected = false;
-      this.type = 'basic';
-      this.bodyUsed = false;
-      const type = contentType(url);
-      this.headers = { get: (name) => (String(name).toLowerCase() === 'content-type' ? type : null) };
-    }
-    _take() {
-      if (this.bodyUsed) return window.Promise.reject(new window.TypeError('body stream already read'));
-      this.bodyUsed = true;
-      return window.Promise.resolve(this._bytes);
-    }
-    text() { return this._take().then((b) => b.toString('utf8')); }
-    json() { return this.text().then((t) => window.JSON.parse(t)); }
-    arrayBuffer() {
-      return this._take().then((b) => {
-        const out = new window.ArrayBuffer(b.length);
-        new window.Uint8Array(out).set(b);
-        return out;
-      });
-    }
-  }
-  return function fetch(input) {
-    const url = new URL(String(input && input.url ? input.url : input), window.document.URL).href;
-    return new window.Promise((resolve, reject) => {
-      runtime.queueResource(`fetch ${url}`, () => {
-        try {
-          resolve(new Response(readLocal(url, window.document.URL), url));
-        } catch (error) {
-          runtime.report(`fetch failed: ${error.message}`);
-          reject(new window.TypeError(`Failed to fetch ${url}`));
-        }
-      });
-    });
-  };
-}
-
-module.exports = { contentType, makeFetch, makeXMLHttpRequest };
+module.exports = { contentType, makeXMLHttpRequest };
