@@ -1,14 +1,17 @@
 'use strict';
 // A small software CanvasRenderingContext2D: what the conformance pages draw with on a 2D canvas
 // (fillStyle + fillRect/clearRect, getImageData/putImageData/createImageData, drawImage from
-// images, canvases and ImageData with nearest-neighbour scaling, globalAlpha, 'source-over' and
-// 'copy' compositing, save/restore, translate/scale). The backing store is RGBA8 with straight
-// alpha, top-down, so getImageData returns it as is (HTML canvas: getImageData is unpremultiplied).
+// images, canvases, ImageData and ImageBitmaps with nearest-neighbour scaling, globalAlpha,
+// 'source-over' and 'copy' compositing, save/restore, translate/scale). The backing store is
+// RGBA8 with straight alpha, top-down, so getImageData returns it as is (HTML canvas:
+// getImageData is unpremultiplied).
 // Text is not rendered (fillText/strokeText draw nothing, measureText is 0 wide: pages that
 // check text pixels fail there). Paths, gradients and rotation are not implemented; calling
 // them throws a clear error.
 
 const { parseColor } = require('./css-color.js');
+const { bitmapState } = require('../image-bitmap.js');
+const { unpremultiply } = require('../alpha.js');
 
 // The pixel hook shared with the WebGL bridge: source[PIXELS]() → {width, height, data} with
 // data an RGBA Uint8Array/Uint8ClampedArray, top-down rows, straight alpha.
@@ -39,7 +42,17 @@ class ImageData {
 }
 
 // Pixels of any drawImage / texImage2D source, or null if it has none (an image not loaded).
+// An ImageBitmap's are straight alpha here whatever it holds (this canvas stores straight
+// alpha); a closed one cannot be drawn (HTML drawImage: InvalidStateError).
 function sourcePixels(source) {
+  const bitmap = bitmapState(source);
+  if (bitmap) {
+    if (bitmap.closed) {
+      throw new DOMException("Failed to execute 'drawImage' on 'CanvasRenderingContext2D': The image source is detached.", 'InvalidStateError');
+    }
+    const { width, height, data } = bitmap.pixels;
+    return bitmap.premultiplied ? { width, height, data: unpremultiply(Uint8ClampedArray.from(data)) } : bitmap.pixels;
+  }
   if (source && typeof source[PIXELS] === 'function') return source[PIXELS]();
   if (source && source.data && Number.isInteger(source.width) && Number.isInteger(source.height)) {
     return source;
