@@ -1,21 +1,21 @@
 'use strict';
 // A small software CanvasRenderingContext2D: what the conformance pages draw with on a 2D canvas
 // (fillStyle + fillRect/clearRect, getImageData/putImageData/createImageData, drawImage from
-// images, canvases, ImageData and ImageBitmaps with nearest-neighbour scaling, globalAlpha,
-// 'source-over' and 'copy' compositing, save/restore, translate/scale). The backing store is
-// RGBA8 with straight alpha, top-down, so getImageData returns it as is (HTML canvas:
-// getImageData is unpremultiplied).
+// images, canvases and ImageData with nearest-neighbour scaling, globalAlpha, 'source-over' and
+// 'copy' compositing, save/restore, translate/scale). The backing store is RGBA8 with straight
+// alpha, top-down, so getImageData returns it as is (HTML canvas: getImageData is unpremultiplied).
 // Text is not rendered (fillText/strokeText draw nothing, measureText is 0 wide: pages that
 // check text pixels fail there). Paths, gradients and rotation are not implemented; calling
 // them throws a clear error.
 
 const { parseColor } = require('./css-color.js');
-const { bitmapState } = require('../image-bitmap.js');
-const { unpremultiply } = require('../alpha.js');
 
 // The pixel hook shared with the WebGL bridge: source[PIXELS]() → {width, height, data} with
 // data an RGBA Uint8Array/Uint8ClampedArray, top-down rows, straight alpha.
 const PIXELS = Symbol.for('pywebgl.pixels');
+
+const { bitmapState } = require('../image-bitmap.js');
+const { unpremultiply } = require('../alpha.js');
 
 class ImageData {
   constructor(dataOrWidth, widthOrHeight, height) {

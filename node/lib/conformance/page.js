@@ -100,8 +100,8 @@ function installWindow(window, reasons, log, report) {
   const { webglContexts } = installCanvas(window, reasons);
   installCompositing(window, webglContexts, report);
   installImages(window);
-  installImageBitmaps(window, log);
   installWorkers(window);
+  installImageBitmaps(window, log);
 }
 
 // fetch() of file: and data: URLs, Blob reading, createImageBitmap and img.decode(); their

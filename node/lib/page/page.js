@@ -128,13 +128,13 @@ class Page {
     window.confirm = () => false;
     window.prompt = () => null;
     installImages(window, this, this.adapter);
-    installImageDecode(window, queueTask);
-    installCreateImageBitmap(window, { decode: (bytes) => this.adapter.decodeImage(bytes, 'Blob'), queueTask,
-      blobBytes: (blob) => blobBytes(window, blob) });
     installCanvas(window, this, this.adapter, {
       forcedAttributes: this.forcedAttributes,
       defaultSize: this.defaultSize,
     });
+    installImageDecode(window, queueTask);
+    installCreateImageBitmap(window, { decode: (bytes) => this.adapter.decodeImage(bytes, 'Blob'), queueTask,
+      blobBytes: (blob) => blobBytes(window, blob) });
     // jsdom runs classic scripts only: say so rather than let a module page fail in silence
     window.document.addEventListener('DOMContentLoaded', () => {
       for (const script of window.document.querySelectorAll('script[type="module"], script[type="importmap"]')) {
