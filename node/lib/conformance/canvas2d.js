@@ -14,6 +14,9 @@ const { parseColor } = require('./css-color.js');
 // data an RGBA Uint8Array/Uint8ClampedArray, top-down rows, straight alpha.
 const PIXELS = Symbol.for('pywebgl.pixels');
 
+const { bitmapState } = require('../image-bitmap.js');
+const { unpremultiply } = require('../alpha.js');
+
 class ImageData {
   constructor(dataOrWidth, widthOrHeight, height) {
     if (typeof dataOrWidth === 'number') {
@@ -26,7 +29,10 @@ class ImageData {
     } else {
       const data = dataOrWidth;
       const width = widthOrHeight >>> 0;
-      if (!(data instanceof Uint8ClampedArray)) throw new TypeError('ImageData: data must be a Uint8ClampedArray');
+      // the page's Uint8ClampedArray is its window's, not this module's: compare by class name
+      if (Object.prototype.toString.call(data) !== '[object Uint8ClampedArray]') {
+        throw new TypeError('ImageData: data must be a Uint8ClampedArray');
+      }
       if (width === 0 || data.length % (4 * width) !== 0) throw new RangeError('ImageData: bad width');
       this.width = width;
       this.height = height === undefined ? data.length / (4 * width) : height >>> 0;
@@ -36,7 +42,17 @@ class ImageData {
 }
 
 // Pixels of any drawImage / texImage2D source, or null if it has none (an image not loaded).
+// An ImageBitmap's are straight alpha here whatever it holds (this canvas stores straight
+// alpha); a closed one cannot be drawn (HTML drawImage: InvalidStateError).
 function sourcePixels(source) {
+  const bitmap = bitmapState(source);
+  if (bitmap) {
+    if (bitmap.closed) {
+      throw new DOMException("Failed to execute 'drawImage' on 'CanvasRenderingContext2D': The image source is detached.", 'InvalidStateError');
+    }
+    const { width, height, data } = bitmap.pixels;
+    return bitmap.premultiplied ? { width, height, data: unpremultiply(Uint8ClampedArray.from(data)) } : bitmap.pixels;
+  }
   if (source && typeof source[PIXELS] === 'function') return source[PIXELS]();
   if (source && source.data && Number.isInteger(source.width) && Number.isInteger(source.height)) {
     return source;
