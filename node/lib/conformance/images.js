@@ -49,28 +49,6 @@ function installImages(window) {
   // texImage2D gets 0x0 pixels from it, as in the page runtime, never a TypeError
   // (conformance more/quickCheckAPI passes one and expects no exception; <video>: ./video.js).
   proto[PIXELS] = function imagePixels() { return this[DECODED] || noPixels(); };
-  // HTML img.decode(): resolves once the image is decoded (now, if it already is), rejects
-  // with an EncodingError if it is broken or has no src.
-  proto.decode = function decode() {
-    const img = this;
-    return new window.Promise((resolve, reject) => {
-      const broken = () => reject(new window.DOMException('The source image cannot be decoded.', 'EncodingError'));
-      if (!img.getAttribute('src')) {
-        broken();
-      } else if (img[DECODED] !== undefined) {
-        resolve(undefined);
-      } else {
-        const done = (event) => {
-          img.removeEventListener('load', done);
-          img.removeEventListener('error', done);
-          if (event.type === 'load') resolve(undefined);
-          else broken();
-        };
-        img.addEventListener('load', done);
-        img.addEventListener('error', done);
-      }
-    });
-  };
 
   window.document.addEventListener('DOMContentLoaded', () => {
     for (const img of window.document.querySelectorAll('img[src]')) {
