@@ -22,6 +22,8 @@ class VideoAdapter extends RecordingAdapter {
   constructor() {
     super();
     this.opened = [];
+    this.paths = [];
+    this.contents = [];
     this.frames = [];
   }
   videoDecoder() {
@@ -30,6 +32,8 @@ class VideoAdapter extends RecordingAdapter {
       open: (file) => {
         if (!fs.existsSync(file)) throw new Error(`cannot open ${file}`);
         this.opened.push(path.basename(file));
+        this.paths.push(file);
+        this.contents.push(fs.readFileSync(file, 'latin1'));
         return { id: this.opened.length, width: 4, height: 2, duration: 0.6, times: TIMES };
       },
       frame: (id, index) => {
@@ -160,6 +164,18 @@ test('<source> children: a type canPlayType rejects is skipped with error on tha
   assert.deepEqual(adapter.opened, ['clip.webm']);
   assert.ok(v.currentSrc.endsWith('/clip.webm'));
   assert.equal(v.readyState, 4);
+  page.close();
+});
+
+test('a data: URL plays from a temporary file that is gone once the decoder has it', async () => {
+  const adapter = new VideoAdapter();
+  const page = await open(`<script>
+    var v = document.createElement('video');
+    v.src = 'data:video/webm;base64,${Buffer.from('tiny webm').toString('base64')}';
+  </script>`, adapter);
+  assert.deepEqual(adapter.contents, ['tiny webm']);
+  assert.equal(fs.existsSync(adapter.paths[0]), false);
+  assert.equal(page.window.v.readyState, 4);
   page.close();
 });
 

@@ -20,6 +20,10 @@
 // frame not yet presented), and the pixels of the current frame behind
 // Symbol.for('pywebgl.pixels') for texImage2D and drawImage.
 
+const fs = require('node:fs');
+const os = require('node:os');
+const path = require('node:path');
+
 const PIXELS = Symbol.for('pywebgl.pixels');
 const STATE = Symbol('pywebgl.media');
 
@@ -75,6 +79,22 @@ function frameIndexAt(times, seconds) {
     else hi = mid - 1;
   }
   return lo;
+}
+
+// A data: URL's bytes go to a private temporary file that is removed once the decoder has
+// it open (FFmpeg reads files by path).
+function openDataURL(decoder, url) {
+  const match = /^data:([^,]*?)(;base64)?,(.*)$/is.exec(url);
+  if (!match) throw new Error('malformed data: URL');
+  const bytes = match[2] ? Buffer.from(match[3], 'base64') : Buffer.from(decodeURIComponent(match[3]), 'latin1');
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'pywebgl-video-'));
+  const file = path.join(dir, 'media');
+  try {
+    fs.writeFileSync(file, bytes, { mode: 0o600 });
+    return decoder.open(file);
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
 }
 
 function installMedia(window, host) {
@@ -297,7 +317,7 @@ function installMedia(window, host) {
         url = new URL(candidate.raw, window.document.baseURI).href;
         const ok = decoderSupport();
         if (!ok.ok) throw new Error(ok.reason);
-        info = host.decoder.open(host.localPath(url));
+        info = /^data:/i.test(url) ? openDataURL(host.decoder, url) : host.decoder.open(host.localPath(url));
       } catch (error) {
         const reason = `${url || candidate.raw}: ${error.message}`;
         host.report(`video failed: ${reason}`);
