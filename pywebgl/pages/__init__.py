@@ -12,4 +12,6 @@ what it reports:
 * :mod:`pywebgl.pages.cli`    -- ``pywebgl js PAGE.html``
 * :mod:`pywebgl.pages.replay` -- a manifest's scenarios on the original lesson pages
 * :mod:`pywebgl.pages.decode` -- Pillow image decoding for the runtime's ``<img>``
+* :mod:`pywebgl.pages.video`  -- PyAV video decoding for the runtime's ``<video>`` (the
+  ``video`` extra; reached over the bridge, ``pywebgl/bridge/videos.py``)
 """
