@@ -137,6 +137,18 @@ def test_the_bridge_operation_opens_reads_frames_and_closes(webm: Path) -> None:
     assert "error" in videos.handle("frame", [info["id"], 0])
 
 
+def test_elements_opening_the_same_file_share_one_decoder(webm: Path) -> None:
+    videos = Videos()
+    first = videos.handle("open", str(webm))
+    second = videos.handle("open", str(webm))
+    assert first["id"] != second["id"]
+    assert videos._open[first["id"]][1] is videos._open[second["id"]][1]
+    videos.handle("close", first["id"])
+    assert_colour(videos.handle("frame", [second["id"], 1]).data[8, 4], BLUE)  # still open
+    videos.handle("close", second["id"])
+    assert videos._files == {}
+
+
 def test_the_command_prints_the_info_or_one_error_line(webm: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert video.main([str(webm)]) == 0
     assert json.loads(capsys.readouterr().out)["times"] == pytest.approx([0.0, 0.1, 0.2, 0.3, 0.4, 0.5])
