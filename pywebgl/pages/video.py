@@ -102,7 +102,10 @@ class VideoDecoder:
         self._next = 0  # index of the frame the running decode yields next
         try:
             self.info = self._read_info()
-        except av.error.FFmpegError as exc:
+        except VideoError:
+            self.close()
+            raise
+        except (av.error.FFmpegError, ValueError) as exc:
             self.close()
             raise VideoError(f"{path}: {exc}") from None
 
@@ -155,10 +158,7 @@ class VideoDecoder:
     # -- decoding -------------------------------------------------------------------------
     def _decode_from(self, index: int) -> Iterator[Any]:
         """Decoded frames from the keyframe at or before frame ``index``."""
-        if index > 0:
-            self._container.seek(self._pts[index], stream=self._stream, backward=True)
-        else:
-            self._container.seek(self._pts[0], stream=self._stream, backward=True)
+        self._container.seek(self._pts[index], stream=self._stream, backward=True)
         self._codec.flush_buffers()
         return self._generate()
 
