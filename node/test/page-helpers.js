@@ -5,7 +5,8 @@
 const fs = require('node:fs');
 const os = require('node:os');
 const path = require('node:path');
-const { GLAdapter } = require('../lib/page/gl-adapter');
+const { spawnSync } = require('node:child_process');
+const { GLAdapter, REPO_ROOT } = require('../lib/page/gl-adapter');
 
 function writePage(html, files = {}) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'pywebgl-page-test-'));
@@ -47,4 +48,27 @@ function sharedDir() {
   return process.env.PYWEBGL_SHARED || path.resolve(__dirname, '..', '..', '..', 'shared');
 }
 
-module.exports = { RecordingAdapter, sharedDir, writePage };
+// DIR/clip.webm made by PyAV (VP8, 16x8, 10 frames per second, 4 frames): the left half red
+// on even frames and blue on odd ones, the right half green.  null when Python has no PyAV.
+function makeTestVideo(dir) {
+  const file = path.join(dir, 'clip.webm');
+  const script = `
+import av, numpy as np, sys
+with av.open(sys.argv[1], 'w') as c:
+    s = c.add_stream('libvpx', rate=10)
+    s.width, s.height, s.pix_fmt, s.bit_rate = 16, 8, 'yuv420p', 2000000
+    for k in range(4):
+        a = np.zeros((8, 16, 4), np.uint8)
+        a[:, :8] = (255, 0, 0, 255) if k % 2 == 0 else (0, 0, 255, 255)
+        a[:, 8:] = (0, 255, 0, 255)
+        f = av.VideoFrame.from_ndarray(a, format='rgba').reformat(format='yuv420p')
+        f.pts = k
+        for p in s.encode(f): c.mux(p)
+    for p in s.encode(): c.mux(p)
+`;
+  const python = process.env.PYWEBGL_PYTHON || 'python3';
+  const result = spawnSync(python, ['-c', script, file], { env: { ...process.env, PYTHONPATH: REPO_ROOT } });
+  return result.status === 0 ? file : null;
+}
+
+module.exports = { RecordingAdapter, makeTestVideo, sharedDir, writePage };

@@ -10,11 +10,10 @@ const assert = require('node:assert/strict');
 const fs = require('node:fs');
 const os = require('node:os');
 const path = require('node:path');
-const { spawnSync } = require('node:child_process');
 const { Page } = require('../lib/page/page');
-const { PIXELS, REPO_ROOT } = require('../lib/page/gl-adapter');
+const { PIXELS } = require('../lib/page/gl-adapter');
 const { canPlay, frameIndexAt } = require('../lib/page/video');
-const { RecordingAdapter, writePage } = require('./page-helpers');
+const { RecordingAdapter, makeTestVideo, writePage } = require('./page-helpers');
 
 const TIMES = [0, 0.1, 0.2, 0.3, 0.4, 0.5];
 
@@ -227,32 +226,11 @@ test('requestVideoFrameCallback runs in the next animation frame with the frame 
   page.close();
 });
 
-// A real file: PyAV writes 4 frames (left half red on even frames, blue on odd; right half
-// green) and the page uploads the frame at 0.25 s as a texture and reads it back.
-function makeVideo(dir) {
-  const file = path.join(dir, 'clip.webm');
-  const script = `
-import av, numpy as np, sys
-with av.open(sys.argv[1], 'w') as c:
-    s = c.add_stream('libvpx', rate=10)
-    s.width, s.height, s.pix_fmt, s.bit_rate = 16, 8, 'yuv420p', 2000000
-    for k in range(4):
-        a = np.zeros((8, 16, 4), np.uint8)
-        a[:, :8] = (255, 0, 0, 255) if k % 2 == 0 else (0, 0, 255, 255)
-        a[:, 8:] = (0, 255, 0, 255)
-        f = av.VideoFrame.from_ndarray(a, format='rgba').reformat(format='yuv420p')
-        f.pts = k
-        for p in s.encode(f): c.mux(p)
-    for p in s.encode(): c.mux(p)
-`;
-  const python = process.env.PYWEBGL_PYTHON || 'python3';
-  const result = spawnSync(python, ['-c', script, file], { env: { ...process.env, PYTHONPATH: REPO_ROOT } });
-  return result.status === 0 ? file : null;
-}
-
+// A real file (page-helpers makeTestVideo): the page uploads the frame shown at 0 s and at
+// 0.15 s as a texture and reads it back.
 test('a decoded frame uploads as a texture: the pixels of the frame at currentTime', async (t) => {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'pywebgl-video-'));
-  const file = makeVideo(dir);
+  const file = makeTestVideo(dir);
   if (!file) {
     t.skip("needs PyAV to make the test video: pip install 'pywebgl[video]'");
     return;
