@@ -21,8 +21,14 @@ function installVideo(window, log = () => {}) {
     localPath,
     queueTask: (fn) => window.setTimeout(fn, 0),
     now: () => window.performance.now(),
-    setTimer: (fn, ms) => window.setTimeout(fn, ms),
-    clearTimer: (handle) => window.clearTimeout(handle),
+    // A looping video's ticks do not keep Node alive: a page that stopped (an uncaught error)
+    // with only a video playing ends as unfinished at once instead of at the runner's timeout.
+    setTimer: (fn, ms, endless) => {
+      const handle = setTimeout(fn, ms);
+      if (endless) handle.unref();
+      return handle;
+    },
+    clearTimer: (handle) => clearTimeout(handle),
     requestFrame: (fn) => window.requestAnimationFrame(fn),
     report: (message) => {
       if (reported.has(message)) return;

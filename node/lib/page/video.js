@@ -8,7 +8,9 @@
 //   host.localPath(url) -> a file path, or throws (pages load local files only)
 //   host.queueTask(fn)  a task of the window's event loop
 //   host.now()          the window's clock in ms (performance.now(): fake in the page runtime)
-//   host.setTimer(fn, ms) / host.clearTimer(handle);  host.requestFrame(fn) (an animation frame)
+//   host.setTimer(fn, ms, endless) / host.clearTimer(handle): playback's timers (`endless` for
+//                       a looping video, which would tick forever);
+//   host.requestFrame(fn) (an animation frame)
 //   host.report(message)  a reason worth saying once (a file that does not play)
 //
 // The element: src / <source> children (their `type` asked of canPlayType) / load(), the
@@ -201,7 +203,7 @@ function installMedia(window, host) {
       position(el, s);
       if (advancing(s)) fire(el, 'timeupdate');
       schedule(el, s);
-    }, ms);
+    }, ms, Boolean(el.loop));
   }
 
   function reachedEnd(el, s) {
