@@ -23,8 +23,10 @@ import numpy as np
 
 from pywebgl.bridge import wire
 from pywebgl.bridge.ext_calls import OP_EXT_METHOD, ExtensionCalls
+from pywebgl.bridge.videos import Videos
 from pywebgl.webgl import idl
 from pywebgl.webgl.canvas import Canvas
+from pywebgl.webgl.color_spaces import convert_from_srgb
 from pywebgl.webgl.image_bitmap import ImageBitmap
 from pywebgl.webgl.objects import WebGLActiveInfo, WebGLShaderPrecisionFormat
 from pywebgl.webgl.timer_queries import task_boundary
@@ -34,10 +36,11 @@ OP_SELECT, OP_CREATE, OP_RESIZE, OP_DESTROY = -1, -2, -3, -4
 OP_EXT_CALL, OP_DECODE_IMAGE, OP_READ_CANVAS, OP_RELEASE = -5, -6, -7, -8
 OP_TASK_BOUNDARY = -10  # the Node event loop turned (timer query results become available)
 OP_PRESENT = -11  # the window composited the canvas (Canvas.present, WebGL 1.0 section 2.2)
+OP_VIDEO = -15  # <video> files: support, open, frame, close (pywebgl/bridge/videos.py)
 OP_ARITY = {
     OP_SELECT: 1, OP_CREATE: 4, OP_RESIZE: 2, OP_DESTROY: 0,
     OP_EXT_CALL: 3, OP_DECODE_IMAGE: 3, OP_READ_CANVAS: 0, OP_RELEASE: 1,
-    OP_TASK_BOUNDARY: 0, OP_PRESENT: 0,
+    OP_TASK_BOUNDARY: 0, OP_PRESENT: 0, OP_VIDEO: 2,
 }  # fmt: skip
 
 _BUFFER_TYPES = {"AllowSharedBufferSource", "BufferSource", "ArrayBufferView"}
@@ -76,6 +79,7 @@ class Session:
         self._noops: list[Callable[..., Any]] = [_noop] * len(ops)
         self.ext_calls = ExtensionCalls(self)
         self.ext_objects = set(self.ext_calls.table.objects)
+        self.videos = Videos()
 
     # -- handlers built from the IDL -----------------------------------------------------------
     def _converter(self, op: idl.Operation) -> Callable[..., Any] | None:
@@ -209,6 +213,8 @@ class Session:
             # [blob, width, height]: an SVG rasterized at that size, 0 x 0 = its natural size
             width, height = int(args[1]) or None, int(args[2]) or None
             return decode_image(bytes(blobs[args[0]][1]), width, height)
+        if code == OP_VIDEO:
+            return self.videos.handle(*args)
         if code == OP_READ_CANVAS:
             canvas = self.canvases.get(ctx_id)
             if canvas is None:
@@ -428,12 +434,17 @@ def _apply(steps: list[tuple[int, Callable[..., Any]]], args: list[Any], blobs: 
 def _image_source(value: Any, blobs: list[Any]) -> Any:
     """A TexImageSource: ``[blob, width, height]``, straight RGBA rows top-down, or
     ``[blob, width, height, 1]`` for an ImageBitmap (uploaded as given, no unpack flip or
-    premultiply: WebGL 1.0 section 5.14.8)."""
+    premultiply: WebGL 1.0 section 5.14.8); a fifth item names the context's
+    ``unpackColorSpace`` when it is not sRGB (the pixels are converted to it)."""
     if value is None:
         return None
-    blob, width, height, *bitmap = value
+    blob, width, height, *rest = value
     rgba = wire.blob_array(*blobs[blob]).reshape(int(height), int(width), 4)
-    return ImageBitmap(rgba) if bitmap and bitmap[0] else rgba
+    if rest and rest[0]:
+        return ImageBitmap(rgba)
+    if len(rest) > 1:
+        rgba = convert_from_srgb(rgba, str(rest[1]))
+    return rgba
 
 
 def _read_pixels(method: Callable[..., Any], args: list[Any], blobs: list[Any]) -> Any:

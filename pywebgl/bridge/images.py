@@ -3,8 +3,6 @@
 
 from __future__ import annotations
 
-import io
-
 import numpy as np
 
 from pywebgl.bridge.wire import Pixels
@@ -12,13 +10,14 @@ from pywebgl.bridge.wire import Pixels
 
 def decode_image(data: bytes, width: int | None = None,
                  height: int | None = None) -> Pixels | dict[str, str]:
-    """PNG/JPEG/GIF/... bytes -> straight RGBA pixels, top row first (the first frame of an
-    animation); ``{"error": message}`` when Pillow cannot read them. An SVG is rasterized
+    """PNG/JPEG/GIF/... bytes -> straight RGBA pixels, top row first, decoded as the lessons'
+    asset files are (the first frame of an animation, the EXIF orientation applied, 16-bit
+    channels scaled to 8 bits, transparent GIF pixels as (0, 0, 0, 0));
+    ``{"error": message}`` when they are not an image. An SVG is rasterized
     (``svg.rasterize_svg``) at its natural size or at ``width`` x ``height`` when given (an SVG
     with no natural size is 0x0 without them); its pixels carry ``"svg": true``."""
-    from PIL import Image, UnidentifiedImageError
-
     from pywebgl.bridge.svg import SvgError, looks_like_svg, rasterize_svg
+    from pywebgl.lessons.assets import AssetError, decode_image_bytes
 
     if looks_like_svg(data):
         try:
@@ -27,8 +26,8 @@ def decode_image(data: bytes, width: int | None = None,
             return {"error": f"cannot decode SVG image: {exc}"}
         return Pixels(rgba, {"w": int(rgba.shape[1]), "h": int(rgba.shape[0]), "svg": True})
     try:
-        with Image.open(io.BytesIO(data)) as image:
-            rgba = np.asarray(image.convert("RGBA"), dtype=np.uint8)
-    except (UnidentifiedImageError, OSError, ValueError) as exc:
+        image = decode_image_bytes(data)
+    except AssetError as exc:
         return {"error": f"cannot decode image: {exc}"}
+    rgba = np.ascontiguousarray(np.asarray(image, dtype=np.uint8))
     return Pixels(rgba, {"w": int(rgba.shape[1]), "h": int(rgba.shape[0])})

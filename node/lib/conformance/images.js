@@ -3,7 +3,8 @@
 // so setting `src` (or parsing <img src>) reads the local file (or a base64 data: URL, as
 // canvas.toDataURL makes), decodes it (Pillow, through the
 // pywebgl Node package) and then fires `load` as a task (or `error` for a missing/undecodable file),
-// with naturalWidth/naturalHeight/width/height/complete set and the pixels behind img[PIXELS].
+// with naturalWidth/naturalHeight/width/height/complete set and the pixels behind img[PIXELS]
+// (a broken image is complete with 0x0 pixels, as HTML has it).
 
 const fs = require('fs');
 const { fileURLToPath } = require('url');
@@ -44,17 +45,14 @@ function installImages(window) {
     get() { return this[DECODED] ? this[DECODED].height : 0; } });
   Object.defineProperty(proto, 'complete', { configurable: true,
     get() { return !this.getAttribute('src') || this[DECODED] !== undefined; } });
-  // An <img> with nothing decoded (no src, loading, broken) and a <video> (jsdom plays none)
-  // are still TexImageSources: texImage2D gets 0x0 pixels from them, as in the page runtime,
-  // never a TypeError (conformance more/quickCheckAPI passes both and expects no exception).
+  // An <img> with nothing decoded (no src, loading, broken) is still a TexImageSource:
+  // texImage2D gets 0x0 pixels from it, as in the page runtime, never a TypeError
+  // (conformance more/quickCheckAPI passes one and expects no exception; <video>: ./video.js).
   proto[PIXELS] = function imagePixels() {
     const decoded = this[DECODED];
     if (decoded && decoded.svgBytes) return svgAtElementSize(this, decoded);
     return decoded || noPixels();
   };
-  if (typeof window.HTMLVideoElement === 'function') {
-    window.HTMLVideoElement.prototype[PIXELS] = noPixels;
-  }
 
   window.document.addEventListener('DOMContentLoaded', () => {
     for (const img of window.document.querySelectorAll('img[src]')) {
@@ -68,6 +66,7 @@ function loadImage(window, img) {
   img[DECODED] = undefined;
   const fire = (type) => {
     if (img.src !== url) return; // superseded by a later src
+    if (type === 'error') img[DECODED] = null; // broken: complete, with nothing to show
     img.dispatchEvent(new window.Event(type));
   };
   const read = imageReader(url);

@@ -8,6 +8,7 @@
 //  * attachPixelSource(proto, pixelsOf): makes elements TexImageSources for texImage2D;
 //  * decodeImage(bytes, url, size): {width, height, data: RGBA top-down, straight alpha} by
 //    Pillow (an SVG by pywebgl/bridge/svg.py, at `size` {width, height} when given).
+//  * videoDecoder(): video files decoded by PyAV over the bridge, for <video> (./video.js).
 
 const path = require('node:path');
 const { spawnSync } = require('node:child_process');
@@ -122,6 +123,22 @@ class GLAdapter {
     const pixels = pkg.decodeImage(bytes, size);
     if (bytes.length >= 4 && bytes.toString('latin1', 0, 4) === 'GIF8') clearTransparent(pixels.data);
     return pixels;
+  }
+
+  // {support, open, frame, close} of the package's video decoding (node/lib/videos.js); without
+  // the package, support() says so and nothing opens.
+  videoDecoder() {
+    const pkg = loadPackage();
+    if (!pkg || typeof pkg.openVideo !== 'function') {
+      const reason = 'video decoding needs the pywebgl Node package (node/index.js)';
+      return {
+        support: () => ({ ok: false, reason }),
+        open: () => { throw new Error(reason); },
+        frame: () => null,
+        close: () => {},
+      };
+    }
+    return { support: pkg.videoSupport, open: pkg.openVideo, frame: pkg.videoFrame, close: pkg.closeVideo };
   }
 }
 

@@ -19,8 +19,13 @@ const jsdom = require('jsdom');
 const { DEFAULT_EPOCH_MS, DEFAULT_SEED, FakeClock, installDeterminism } = require('./clock');
 const { FrameScheduler } = require('./frames');
 const { LocalResourceLoader } = require('./resources');
-const { makeFetch, makeXMLHttpRequest } = require('./xhr');
+const { makeXMLHttpRequest } = require('./xhr');
+const { blobBytes, installBlobReading, makeFetch } = require('../fetch');
+const { readLocal } = require('./resources');
+const { installCreateImageBitmap } = require('../create-image-bitmap');
+const { installImageDecode } = require('../image-element-decode');
 const { installImages } = require('./images');
+const { installVideo } = require('./video');
 const { installCanvas } = require('./canvas');
 const { GLAdapter } = require('./gl-adapter');
 const { ActionError, keyEvent, mouseEvent, setControl } = require('./events');
@@ -115,15 +120,23 @@ class Page {
     installDeterminism(window, this.clock, this.seed);
     this.scheduler.install(window);
     window.XMLHttpRequest = makeXMLHttpRequest(window, this);
-    window.fetch = makeFetch(window, this);
+    // fetch, createImageBitmap and img.decode() settle as tasks of the page's queue
+    const queueTask = (what, run) => this.queueResource(what, run);
+    installBlobReading(window);
+    window.fetch = makeFetch(window, { read: (url) => readLocal(url, window.document.URL), queueTask,
+      report: (message) => this.report(message) });
     window.alert = (message) => this.log(`alert: ${message}`);
     window.confirm = () => false;
     window.prompt = () => null;
     installImages(window, this, this.adapter);
+    installVideo(window, this, this.adapter);
     installCanvas(window, this, this.adapter, {
       forcedAttributes: this.forcedAttributes,
       defaultSize: this.defaultSize,
     });
+    installImageDecode(window, queueTask);
+    installCreateImageBitmap(window, { decode: (bytes) => this.adapter.decodeImage(bytes, 'Blob'), queueTask,
+      blobBytes: (blob) => blobBytes(window, blob) });
     // jsdom runs classic scripts only: say so rather than let a module page fail in silence
     window.document.addEventListener('DOMContentLoaded', () => {
       for (const script of window.document.querySelectorAll('script[type="module"], script[type="importmap"]')) {
