@@ -2,8 +2,8 @@
 // window.fetch(url) for pages that load local files: file: URLs (relative ones against the
 // page) and data: URLs; any other URL rejects with TypeError "Failed to fetch", as fetch does
 // on a network error.  The Response (Fetch standard, the part pages use): ok, status,
-// statusText, url, headers.get/has, bodyUsed, arrayBuffer(), blob() (a window Blob whose type
-// is the file's MIME type), text(), json().  The request completes as a later task.
+// statusText, url, headers.get/has, bodyUsed, body, arrayBuffer(), blob() (a window Blob whose
+// type is the file's MIME type), text(), json().  The request completes as a later task.
 //
 // jsdom's Blob has no arrayBuffer()/text()/bytes() (File API); installBlobReading adds them.
 
@@ -78,6 +78,24 @@ function makeFetch (window, { read, queueTask, report = () => {} }) {
       }
       this.bodyUsed = true
       return window.Promise.resolve(this._bytes)
+    }
+
+    // the body as a ReadableStream of one chunk (Node's: jsdom has no streams); reading it
+    // uses the body up, as the other readers do
+    get body () {
+      if (!this._stream) {
+        const response = this
+        this._stream = new ReadableStream({
+          pull (controller) {
+            if (!response.bodyUsed) {
+              response.bodyUsed = true
+              controller.enqueue(new window.Uint8Array(toArrayBuffer(window, response._bytes)))
+            }
+            controller.close()
+          },
+        })
+      }
+      return this._stream
     }
 
     text () { return this._take().then((b) => b.toString('utf8')) }

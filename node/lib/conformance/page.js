@@ -21,6 +21,7 @@ const { readLocal } = require('../page/resources.js');
 const { blobBytes, installBlobReading, makeFetch } = require('../fetch.js');
 const { installCreateImageBitmap } = require('../create-image-bitmap.js');
 const { installImageDecode } = require('../image-element-decode.js');
+const { installImageDecoder } = require('../image-decoder.js');
 
 const WEBGL_CLASSES = ['WebGLRenderingContext', 'WebGLBuffer', 'WebGLFramebuffer',
   'WebGLProgram', 'WebGLRenderbuffer', 'WebGLShader', 'WebGLTexture', 'WebGLUniformLocation',
@@ -104,8 +105,9 @@ function installWindow(window, reasons, log, report) {
   installImageBitmaps(window, log);
 }
 
-// fetch() of file: and data: URLs, Blob reading, createImageBitmap and img.decode(); their
-// promises settle in later tasks (the real event loop: these pages run on real timers).
+// fetch() of file: and data: URLs, Blob reading, createImageBitmap, img.decode() and
+// ImageDecoder; their promises settle in later tasks (the real event loop: these pages run on
+// real timers).
 function installImageBitmaps(window, log) {
   const queueTask = (what, fn) => setTimeout(fn, 0);
   installBlobReading(window);
@@ -114,6 +116,7 @@ function installImageBitmaps(window, log) {
   installCreateImageBitmap(window, { decode: decodeImage, queueTask,
     blobBytes: (blob) => blobBytes(window, blob) });
   installImageDecode(window, queueTask);
+  installImageDecoder(window, { decode: decodeImage, queueTask });
 }
 
 // "file:line" of the first stack frame inside the suite, relative to `root`.

@@ -24,6 +24,7 @@ const { blobBytes, installBlobReading, makeFetch } = require('../fetch');
 const { readLocal } = require('./resources');
 const { installCreateImageBitmap } = require('../create-image-bitmap');
 const { installImageDecode } = require('../image-element-decode');
+const { installImageDecoder } = require('../image-decoder');
 const { installImages } = require('./images');
 const { installCanvas } = require('./canvas');
 const { GLAdapter } = require('./gl-adapter');
@@ -135,6 +136,7 @@ class Page {
     installImageDecode(window, queueTask);
     installCreateImageBitmap(window, { decode: (bytes) => this.adapter.decodeImage(bytes, 'Blob'), queueTask,
       blobBytes: (blob) => blobBytes(window, blob) });
+    installImageDecoder(window, { decode: (bytes) => this.adapter.decodeImage(bytes, 'ImageDecoder'), queueTask });
     // jsdom runs classic scripts only: say so rather than let a module page fail in silence
     window.document.addEventListener('DOMContentLoaded', () => {
       for (const script of window.document.querySelectorAll('script[type="module"], script[type="importmap"]')) {
