@@ -77,9 +77,15 @@ function installCreateImageBitmap (window, { decode, queueTask, blobBytes }) {
       })
     }
 
-    const source = sourceSnapshot(image, kind)
-    if (typeof source === 'string') return reject(domError(source, 'InvalidStateError'))
-    const bitmap = makeBitmap(source.pixels, source.premultiplied, crop, options)
+    let bitmap
+    try {
+      const source = sourceSnapshot(image, kind)
+      if (typeof source === 'string') return reject(domError(source, 'InvalidStateError'))
+      bitmap = makeBitmap(source.pixels, source.premultiplied, crop, options)
+    } catch (error) {
+      // a promise-returning operation rejects rather than throws (WebIDL), whatever failed
+      return reject(error)
+    }
     return new window.Promise((resolve) => queueTask('createImageBitmap', () => resolve(bitmap)))
   }
 }
@@ -89,11 +95,13 @@ function installCreateImageBitmap (window, { decode, queueTask, blobBytes }) {
 function sourceKind (window, value) {
   if (value === null || typeof value !== 'object') return null
   if (bitmapState(value)) return 'bitmap'
-  if (typeof window.Blob === 'function' && value instanceof window.Blob) return 'blob'
-  const tag = typeof value.localName === 'string' && value.nodeType === 1 ? value.localName : ''
-  if (tag === 'img') return 'image'
-  if (tag === 'canvas') return 'canvas'
-  if (tag === 'video') return 'video'
+  // by class tag, so a Blob (or File) of another window of the page counts too
+  const tag = Object.prototype.toString.call(value)
+  if (tag === '[object Blob]' || tag === '[object File]') return 'blob'
+  const element = typeof value.localName === 'string' && value.nodeType === 1 ? value.localName : ''
+  if (element === 'img') return 'image'
+  if (element === 'canvas') return 'canvas'
+  if (element === 'video') return 'video'
   const cls = value.constructor && value.constructor.name
   if (cls === 'ImageData' && Number.isInteger(value.width) && bufferClass(value.data) === 'Uint8ClampedArray') {
     return 'imagedata'

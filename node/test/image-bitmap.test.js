@@ -296,3 +296,20 @@ test('the page runtime: createImageBitmap of a fetched Blob and of a decoded <im
   assert.deepEqual(held(page.window.fromImage), [0, 0, 0, 0]); // default: premultiplied
   page.close();
 });
+
+test('an OffscreenCanvas-like pixel source is taken; one whose pixels fail rejects instead of throwing', async () => {
+  const { window, close } = openWindow();
+  const PIXELS = Symbol.for('pywebgl.pixels');
+  class OffscreenCanvas {
+    constructor(fail) { this.fail = fail; }
+    [PIXELS]() {
+      if (this.fail) throw new Error('the pixels are gone');
+      return { width: 1, height: 1, data: new Uint8ClampedArray([9, 8, 7, 255]) };
+    }
+  }
+  assert.deepEqual(held(await window.createImageBitmap(new OffscreenCanvas(false))), [9, 8, 7, 255]);
+  let promise;
+  assert.doesNotThrow(() => { promise = window.createImageBitmap(new OffscreenCanvas(true)); });
+  assert.match((await rejection(promise)).message, /the pixels are gone/);
+  close();
+});
