@@ -16,10 +16,19 @@ const { RecordingAdapter, writePage } = require('./page-helpers');
 const SUITE = path.join(__dirname, 'fixtures', 'conformance');
 const NEEDS_BRIDGE = { skip: bridgePackage() ? false : 'needs the pywebgl Node package (node/index.js)' };
 
+// One conformance window for the file's tests (each page run adds a process listener); the
+// tests leave nothing in it that another test reads.
+let shared = null;
 function openWindow() {
-  const { window, finish } = runPage(SUITE, 'pages/image-bitmap-window.html', () => {});
-  return { window, close: () => { finish(); window.close(); } };
+  if (!shared) shared = runPage(SUITE, 'pages/image-bitmap-window.html', () => {});
+  return { window: shared.window, close: () => {} };
 }
+test.after(() => {
+  if (shared) {
+    shared.finish();
+    shared.window.close();
+  }
+});
 
 // A 2x2 ImageData of the window: red opaque, red transparent / green opaque, green half.
 function imageData(window) {

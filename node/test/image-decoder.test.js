@@ -15,10 +15,19 @@ const PIXELS = Symbol.for('pywebgl.pixels');
 // 2x1: opaque red, half-transparent green
 const PNG = encodePNG(2, 1, new Uint8Array([255, 0, 0, 255, 0, 255, 0, 128]));
 
+// One conformance window for the file's tests (each page run adds a process listener); the
+// tests leave nothing in it that another test reads.
+let shared = null;
 function openWindow() {
-  const { window, finish } = runPage(SUITE, 'pages/image-bitmap-window.html', () => {});
-  return { window, close: () => { finish(); window.close(); } };
+  if (!shared) shared = runPage(SUITE, 'pages/image-bitmap-window.html', () => {});
+  return { window: shared.window, close: () => {} };
 }
+test.after(() => {
+  if (shared) {
+    shared.finish();
+    shared.window.close();
+  }
+});
 
 async function rejection(promise) {
   try {
