@@ -12,16 +12,17 @@ const fs = require('fs');
 const path = require('path');
 const { pathToFileURL, fileURLToPath } = require('url');
 const { JSDOM, ResourceLoader, VirtualConsole } = require('jsdom');
-const { installCanvas } = require('./canvas.js');
-const { installImages } = require('./images.js');
-const { installWorkers } = require('./worker.js');
-const { installCompositing } = require('./compositing.js');
-const { bridgePackage, decodeImage } = require('./webgl.js');
 const { readLocal } = require('../page/resources.js');
 const { blobBytes, installBlobReading, makeFetch } = require('../fetch.js');
 const { installCreateImageBitmap } = require('../create-image-bitmap.js');
 const { installImageDecode } = require('../image-element-decode.js');
 const { installImageDecoder } = require('../image-decoder.js');
+const { decodeImage } = require('./webgl.js');
+const { installCanvas } = require('./canvas.js');
+const { installImages } = require('./images.js');
+const { installWorkers } = require('./worker.js');
+const { installCompositing } = require('./compositing.js');
+const { bridgePackage } = require('./webgl.js');
 
 const WEBGL_CLASSES = ['WebGLRenderingContext', 'WebGLBuffer', 'WebGLFramebuffer',
   'WebGLProgram', 'WebGLRenderbuffer', 'WebGLShader', 'WebGLTexture', 'WebGLUniformLocation',
