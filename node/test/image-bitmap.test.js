@@ -16,10 +16,19 @@ const { RecordingAdapter, writePage } = require('./page-helpers');
 const SUITE = path.join(__dirname, 'fixtures', 'conformance');
 const NEEDS_BRIDGE = { skip: bridgePackage() ? false : 'needs the pywebgl Node package (node/index.js)' };
 
+// One conformance window for the file's tests (each page run adds a process listener); the
+// tests leave nothing in it that another test reads.
+let shared = null;
 function openWindow() {
-  const { window, finish } = runPage(SUITE, 'pages/image-bitmap-window.html', () => {});
-  return { window, close: () => { finish(); window.close(); } };
+  if (!shared) shared = runPage(SUITE, 'pages/image-bitmap-window.html', () => {});
+  return { window: shared.window, close: () => {} };
 }
+test.after(() => {
+  if (shared) {
+    shared.finish();
+    shared.window.close();
+  }
+});
 
 // A 2x2 ImageData of the window: red opaque, red transparent / green opaque, green half.
 function imageData(window) {
@@ -295,4 +304,21 @@ test('the page runtime: createImageBitmap of a fetched Blob and of a decoded <im
   assert.deepEqual(held(page.window.fromBlob), [10, 20, 30, 255, 200, 100, 50, 0]);
   assert.deepEqual(held(page.window.fromImage), [0, 0, 0, 0]); // default: premultiplied
   page.close();
+});
+
+test('an OffscreenCanvas-like pixel source is taken; one whose pixels fail rejects instead of throwing', async () => {
+  const { window, close } = openWindow();
+  const PIXELS = Symbol.for('pywebgl.pixels');
+  class OffscreenCanvas {
+    constructor(fail) { this.fail = fail; }
+    [PIXELS]() {
+      if (this.fail) throw new Error('the pixels are gone');
+      return { width: 1, height: 1, data: new Uint8ClampedArray([9, 8, 7, 255]) };
+    }
+  }
+  assert.deepEqual(held(await window.createImageBitmap(new OffscreenCanvas(false))), [9, 8, 7, 255]);
+  let promise;
+  assert.doesNotThrow(() => { promise = window.createImageBitmap(new OffscreenCanvas(true)); });
+  assert.match((await rejection(promise)).message, /the pixels are gone/);
+  close();
 });

@@ -12,10 +12,10 @@ def decode_image(data: bytes, width: int | None = None,
                  height: int | None = None) -> Pixels | dict[str, str]:
     """PNG/JPEG/GIF/... bytes -> straight RGBA pixels, top row first, decoded as the lessons'
     asset files are (the first frame of an animation, the EXIF orientation applied, 16-bit
-    channels scaled to 8 bits, transparent GIF pixels as (0, 0, 0, 0));
-    ``{"error": message}`` when they are not an image. An SVG is rasterized
-    (``svg.rasterize_svg``) at its natural size or at ``width`` x ``height`` when given (an SVG
-    with no natural size is 0x0 without them); its pixels carry ``"svg": true``."""
+    channels scaled to 8 bits, transparent GIF pixels as (0, 0, 0, 0)); ``{"error": message}``
+    when they are not an image. An SVG is rasterized (``svg.rasterize_svg``) at its natural
+    size or at ``width`` x ``height`` when given (an SVG with no natural size is 0x0 without
+    them); its pixels carry ``"svg": true``."""
     from pywebgl.bridge.svg import SvgError, looks_like_svg, rasterize_svg
     from pywebgl.lessons.assets import AssetError, decode_image_bytes
 

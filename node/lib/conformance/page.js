@@ -12,16 +12,18 @@ const fs = require('fs');
 const path = require('path');
 const { pathToFileURL, fileURLToPath } = require('url');
 const { JSDOM, ResourceLoader, VirtualConsole } = require('jsdom');
+const { readLocal } = require('../page/resources.js');
+const { blobBytes, installBlobReading, makeFetch } = require('../fetch.js');
+const { installCreateImageBitmap } = require('../create-image-bitmap.js');
+const { installImageDecode } = require('../image-element-decode.js');
+const { installImageDecoder } = require('../image-decoder.js');
+const { decodeImage } = require('./webgl.js');
 const { installCanvas } = require('./canvas.js');
 const { installImages } = require('./images.js');
 const { installVideo } = require('./video.js');
 const { installWorkers } = require('./worker.js');
 const { installCompositing } = require('./compositing.js');
-const { bridgePackage, decodeImage } = require('./webgl.js');
-const { readLocal } = require('../page/resources.js');
-const { blobBytes, installBlobReading, makeFetch } = require('../fetch.js');
-const { installCreateImageBitmap } = require('../create-image-bitmap.js');
-const { installImageDecode } = require('../image-element-decode.js');
+const { bridgePackage } = require('./webgl.js');
 
 const WEBGL_CLASSES = ['WebGLRenderingContext', 'WebGLBuffer', 'WebGLFramebuffer',
   'WebGLProgram', 'WebGLRenderbuffer', 'WebGLShader', 'WebGLTexture', 'WebGLUniformLocation',
@@ -106,8 +108,9 @@ function installWindow(window, reasons, log, report) {
   installImageBitmaps(window, log);
 }
 
-// fetch() of file: and data: URLs, Blob reading, createImageBitmap and img.decode(); their
-// promises settle in later tasks (the real event loop: these pages run on real timers).
+// fetch() of file: and data: URLs, Blob reading, createImageBitmap, img.decode() and
+// ImageDecoder; their promises settle in later tasks (the real event loop: these pages run on
+// real timers).
 function installImageBitmaps(window, log) {
   const queueTask = (what, fn) => setTimeout(fn, 0);
   installBlobReading(window);
@@ -116,6 +119,7 @@ function installImageBitmaps(window, log) {
   installCreateImageBitmap(window, { decode: decodeImage, queueTask,
     blobBytes: (blob) => blobBytes(window, blob) });
   installImageDecode(window, queueTask);
+  installImageDecoder(window, { decode: decodeImage, queueTask });
 }
 
 // "file:line" of the first stack frame inside the suite, relative to `root`.
