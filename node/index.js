@@ -73,10 +73,24 @@ function decodeImage (bytes) {
   return { width: r.r.w, height: r.r.h, data: new Uint8Array(bridge.replyBlobs[r.r.px]) }
 }
 
+// Ask Python to draw a 2D canvas's text (pywebgl/pages/text.py): `request` is {text, font:
+// {families, size, bold, italic}}; returns {w, h, left, top, metrics, mask: Uint8Array
+// coverage w*h, rows top-down}; throws Error if it cannot.
+function rasterizeText (request) {
+  const bridge = getBridge()
+  bridge.text += `,-12,${JSON.stringify(JSON.stringify(request))}`
+  const r = bridge.send(true)
+  if (!r) throw new Error(`rasterizeText: ${bridge.deathReason}`)
+  if (r.r.error) throw new Error(r.r.error)
+  const { px, ...header } = r.r
+  return { ...header, mask: new Uint8Array(bridge.replyBlobs[px]) }
+}
+
 module.exports = createContext
 module.exports.createContext = createContext
 module.exports.WebGLRenderingContext = WebGLRenderingContext
 module.exports.registerImageSource = images.registerImageSource
 module.exports.decodeImage = decodeImage
+module.exports.rasterizeText = rasterizeText
 module.exports.bridgePid = bridgePid
 for (const [name, cls] of Object.entries(classes)) module.exports[name] = cls

@@ -13,7 +13,7 @@ const extensions = require('./extensions')
 const { objArg, bufferArg, viewArg, float32Arg, int32Arg, conversion, lostValue } = require('./arguments')
 
 const STATE = Symbol('pywebgl.state')
-const OP = { READ_CANVAS: -7, RESIZE: -3, DESTROY: -4, PRESENT: -11 }
+const OP = { READ_CANVAS: -7, RESIZE: -3, DESTROY: -4, PRESENT: -11, TRANSFER: -13 }
 const CONTEXT_LOST_WEBGL = TABLE.constants.CONTEXT_LOST_WEBGL
 const MAX_BLOB = 2 ** 31 // no pywebgl buffer is larger: bigger data is OUT_OF_MEMORY
 const STACKGL = ['STACKGL_destroy_context', 'STACKGL_resize_drawingbuffer']
@@ -366,6 +366,17 @@ proto[Symbol.for('pywebgl.pixels')] = function pixels () {
   return { width: r.w, height: r.h, data }
 }
 
+// OffscreenCanvas.transferToImageBitmap: the drawing buffer as pixels() gives it, then reset to
+// its initial values (colour, depth and stencil) whatever preserveDrawingBuffer says (HTML
+// "transferToImageBitmap": the canvas gets a new, cleared bitmap).
+proto[Symbol.for('pywebgl.transfer')] = function transfer () {
+  const s = state(this)
+  if (s.lost) return { width: s.width, height: s.height, data: new Uint8Array(s.width * s.height * 4) }
+  const r = s.call(`,${OP.TRANSFER}`, null)
+  if (!r) return { width: s.width, height: s.height, data: new Uint8Array(s.width * s.height * 4) }
+  return { width: r.w, height: r.h, data: new Uint8Array(s.bridge.replyBlobs[r.px]) }
+}
+
 // The window composited the canvas (after an animation frame's callbacks): a drawing buffer
 // drawn into since the last present becomes the shown frame and, without
 // preserveDrawingBuffer, is cleared (WebGL 1.0 section 2.2). Queued: no reply is awaited.
@@ -399,7 +410,8 @@ function dispatchContextEvent (canvas, type, reason) {
   if (!canvas || typeof canvas.dispatchEvent !== 'function') return
   setImmediate(() => {
     try {
-      const win = canvas.ownerDocument && canvas.ownerDocument.defaultView
+      // an element's window, or the one an OffscreenCanvas belongs to
+      const win = (canvas.ownerDocument && canvas.ownerDocument.defaultView) || canvas[Symbol.for('pywebgl.window')]
       const Ev = (win && (win.WebGLContextEvent || win.Event)) || globalThis.Event
       const ev = new Ev(type, { cancelable: true, statusMessage: reason })
       if (ev.statusMessage === undefined) Object.defineProperty(ev, 'statusMessage', { value: reason })

@@ -34,10 +34,12 @@ OP_SELECT, OP_CREATE, OP_RESIZE, OP_DESTROY = -1, -2, -3, -4
 OP_EXT_CALL, OP_DECODE_IMAGE, OP_READ_CANVAS, OP_RELEASE = -5, -6, -7, -8
 OP_TASK_BOUNDARY = -10  # the Node event loop turned (timer query results become available)
 OP_PRESENT = -11  # the window composited the canvas (Canvas.present, WebGL 1.0 section 2.2)
+OP_RASTERIZE_TEXT = -12  # [request JSON]: a 2D canvas's text mask (pywebgl.pages.text)
+OP_TRANSFER = -13  # read the canvas, then clear it (OffscreenCanvas transferToImageBitmap)
 OP_ARITY = {
     OP_SELECT: 1, OP_CREATE: 4, OP_RESIZE: 2, OP_DESTROY: 0,
     OP_EXT_CALL: 3, OP_DECODE_IMAGE: 1, OP_READ_CANVAS: 0, OP_RELEASE: 1,
-    OP_TASK_BOUNDARY: 0, OP_PRESENT: 0,
+    OP_TASK_BOUNDARY: 0, OP_PRESENT: 0, OP_RASTERIZE_TEXT: 1, OP_TRANSFER: 0,
 }  # fmt: skip
 
 _BUFFER_TYPES = {"AllowSharedBufferSource", "BufferSource", "ArrayBufferView"}
@@ -213,6 +215,16 @@ class Session:
                 return None
             rgba = canvas.source_array()
             return wire.Pixels(rgba, {"w": rgba.shape[1], "h": rgba.shape[0]})
+        if code == OP_TRANSFER:
+            canvas = self.canvases.get(ctx_id)
+            if canvas is None:
+                return None
+            rgba = canvas.transfer_array()
+            return wire.Pixels(rgba, {"w": rgba.shape[1], "h": rgba.shape[0]})
+        if code == OP_RASTERIZE_TEXT:
+            from pywebgl.bridge.images import rasterize_text
+
+            return rasterize_text(args[0])
         if code == OP_TASK_BOUNDARY:
             ctx = self.contexts.get(ctx_id)
             if ctx is not None:

@@ -1,4 +1,5 @@
-"""Utility work the Node side asks Python for: decoding image files with Pillow."""
+"""Utility work the Node side asks Python for: decoding image files and drawing a 2D
+canvas's text, with Pillow."""
 
 from __future__ import annotations
 
@@ -20,3 +21,17 @@ def decode_image(data: bytes) -> Pixels | dict[str, str]:
     except (UnidentifiedImageError, OSError, ValueError) as exc:
         return {"error": f"cannot decode image: {exc}"}
     return Pixels(rgba, {"w": int(rgba.shape[1]), "h": int(rgba.shape[0])})
+
+
+def rasterize_text(request: str) -> Pixels | dict[str, str]:
+    """A 2D canvas's text (``pywebgl.pages.text``): the coverage mask as raw bytes with its
+    size, offset and TextMetrics; ``{"error": message}`` for a malformed request."""
+    import json
+
+    from pywebgl.pages.text import rasterize_request
+
+    try:
+        raster = rasterize_request(json.loads(request))
+    except ValueError as exc:  # json.JSONDecodeError is a ValueError
+        return {"error": f"cannot draw text: {exc}"}
+    return Pixels(raster.mask, raster.header())

@@ -147,6 +147,18 @@ class Canvas(EventTarget):
         (height, width, 4), row 0 = top, straight alpha."""
         return np.ascontiguousarray(self._shown_rgba_bottom_up(drawing_buffer=True)[::-1])
 
+    def transfer_array(self) -> np.ndarray:
+        """``source_array()``, then the drawing buffer reset to its initial values whatever
+        ``preserveDrawingBuffer`` says (HTML OffscreenCanvas ``transferToImageBitmap``: the
+        canvas gets a new, cleared bitmap)."""
+        rgba = self.source_array()
+        ctx = self._context
+        if ctx is not None and not is_lost(ctx):
+            ctx._reset_drawing_buffer()
+            self._displayed = None
+            self._dirty = False
+        return rgba
+
     def to_image(self) -> Image.Image:
         """What the canvas shows as a Pillow RGBA image."""
         from PIL import Image

@@ -3,38 +3,77 @@
 // getContext('webgl' | 'experimental-webgl') → a pywebgl context (the same object on each call;
 // another context type on the same canvas → null, HTML "getContext"), width/height changes reset
 // the 2D bitmap or resize the WebGL drawing buffer, and canvas[PIXELS]() hands either one's pixels
-// to texImage2D / drawImage.
+// to texImage2D / drawImage (all of it context-holder.js, shared with OffscreenCanvas, which
+// is a window global here too, with transferControlToOffscreen).
 
 const { CanvasRenderingContext2D, ImageData, PIXELS } = require('./canvas2d.js');
+const { ContextHolder } = require('./context-holder.js');
+const { installOffscreenCanvas } = require('./offscreen-canvas.js');
 const { createWebGL, resizeWebGL } = require('./webgl.js');
 const { encodeWithPython } = require('../page/gl-adapter.js');
 const { encodePNG } = require('../page/png.js');
 
-const CONTEXT = Symbol('conformance.canvasContext');
+const HOLDER = Symbol('conformance.canvasContext');
+const PLACEHOLDER = Symbol('conformance.placeholderFor');
 
 function installCanvas(window, reasons) {
   const proto = window.HTMLCanvasElement.prototype;
   if (typeof window.ImageData !== 'function') window.ImageData = ImageData;
   window.CanvasRenderingContext2D = CanvasRenderingContext2D;
 
+  // Every WebGL context the window made ({gl, host}): released when the window closes; the
+  // ones an element shows are presented after each animation frame (compositing.js).
+  const webgl = [];
+  const backend = {
+    create: (host, attrs) => createWebGL(host, attrs, reasons),
+    resize: resizeWebGL,
+  };
+  const report = (message) => reasons.push(message);
+  const holderOf = (canvas) => {
+    if (!canvas[HOLDER]) Object.defineProperty(canvas, HOLDER, { value: new ContextHolder(canvas, backend, report) });
+    return canvas[HOLDER];
+  };
+  const remember = (host, kind, context) => {
+    if (kind === 'webgl') webgl.push({ gl: context, host });
+  };
+
   proto.getContext = function getContext(type, attrs) {
-    const current = this[CONTEXT];
+    if (this[PLACEHOLDER]) {
+      throw new window.DOMException("Failed to execute 'getContext' on 'HTMLCanvasElement': Cannot get context from a canvas that has transferred its control to offscreen.", 'InvalidStateError');
+    }
     const kind = type === 'experimental-webgl' ? 'webgl' : String(type);
-    if (current) return current.kind === kind ? current.context : null;
-    let context = null;
-    if (kind === '2d') context = new CanvasRenderingContext2D(this);
-    else if (kind === 'webgl') context = createWebGL(this, attrs, reasons);
-    if (context) this[CONTEXT] = { kind, context };
-    if (context && kind === 'webgl') webglContexts.push(context);
+    const holder = holderOf(this);
+    const had = holder.context;
+    const context = holder.get(kind, attrs || {});
+    if (context && !had) remember(this, kind, context);
     return context;
+  };
+
+  const OffscreenCanvas = installOffscreenCanvas(window, backend, { onContext: remember, report });
+  const placeholders = new WeakMap(); // OffscreenCanvas -> the element it was transferred from
+
+  // HTML transferControlToOffscreen(): an OffscreenCanvas of the canvas's size whose frames
+  // the canvas shows (its WebGL context is presented after each animation frame, so a
+  // preserveDrawingBuffer: false buffer is cleared); the canvas itself can no longer get a
+  // context or be resized (InvalidStateError).
+  proto.transferControlToOffscreen = function transferControlToOffscreen() {
+    if (this[HOLDER] && this[HOLDER].context) {
+      throw new window.DOMException("Failed to execute 'transferControlToOffscreen' on 'HTMLCanvasElement': Cannot transfer control from a canvas that has a rendering context.", 'InvalidStateError');
+    }
+    if (this[PLACEHOLDER]) {
+      throw new window.DOMException("Failed to execute 'transferControlToOffscreen' on 'HTMLCanvasElement': Cannot transfer control from a canvas for more than one time.", 'InvalidStateError');
+    }
+    const offscreen = new OffscreenCanvas(this.width, this.height);
+    Object.defineProperty(this, PLACEHOLDER, { value: offscreen });
+    placeholders.set(offscreen, this);
+    return offscreen;
   };
 
   // A window that goes away (an <iframe> navigated or removed) releases its WebGL contexts,
   // as a browser frees a discarded document's (conformance context-release-upon-reload).
-  const webglContexts = [];
   const close = window.close;
   window.close = function closeWindow(...args) {
-    for (const gl of webglContexts.splice(0)) {
+    for (const { gl } of webgl.splice(0)) {
       try {
         if (typeof gl.destroy === 'function') gl.destroy();
       } catch (ignored) {
@@ -44,6 +83,11 @@ function installCanvas(window, reasons) {
     return close.apply(this, args);
   };
 
+  // The contexts a document shows: an element's (compositing skips one not in the
+  // document) and an OffscreenCanvas's whose placeholder is in the document.
+  const shownContexts = () => webgl.filter(({ host }) => !(host instanceof OffscreenCanvas)
+    || (placeholders.has(host) && placeholders.get(host).isConnected)).map(({ gl }) => gl);
+
   for (const name of ['width', 'height']) {
     const original = Object.getOwnPropertyDescriptor(proto, name);
     Object.defineProperty(proto, name, {
@@ -51,19 +95,11 @@ function installCanvas(window, reasons) {
       enumerable: original.enumerable,
       get() { return original.get.call(this); },
       set(value) {
-        original.set.call(this, value);
-        const current = this[CONTEXT];
-        if (!current) return;
-        if (current.kind === '2d') current.context._reset();
-        else {
-          // A size the bridge refuses (0x0) must not make the attribute setter throw (HTML
-          // setters do not): the drawing buffer keeps its size and the page's result says why.
-          try {
-            resizeWebGL(current.context, this.width, this.height);
-          } catch (error) {
-            reasons.push(`canvas resize to ${this.width}x${this.height} failed: ${error.message}`);
-          }
+        if (this[PLACEHOLDER]) {
+          throw new window.DOMException(`Failed to set the '${name}' property on 'HTMLCanvasElement': Cannot resize canvas after call to transferControlToOffscreen().`, 'InvalidStateError');
         }
+        original.set.call(this, value);
+        if (this[HOLDER]) this[HOLDER].resized();
       },
     });
   }
@@ -94,38 +130,12 @@ function installCanvas(window, reasons) {
     return `data:image/png;base64,${encodePNG(width, height, data).toString('base64')}`;
   };
 
+  // A placeholder shows its OffscreenCanvas's drawing buffer.
   proto[PIXELS] = function canvasPixels() {
-    const current = this[CONTEXT];
-    if (!current) {
-      return { width: this.width, height: this.height,
-        data: new Uint8ClampedArray(this.width * this.height * 4) };
-    }
-    if (current.kind === '2d') return current.context[PIXELS]();
-    return webglPixels(current.context);
+    if (this[PLACEHOLDER]) return this[PLACEHOLDER][PIXELS]();
+    return holderOf(this).pixels();
   };
-  return { webglContexts: () => webglContexts.slice() };
-}
-
-// The WebGL drawing buffer, top-down RGBA (readPixels is bottom-up), read with the default
-// framebuffer bound and the caller's binding and pack alignment restored.
-function webglPixels(gl) {
-  if (typeof gl[PIXELS] === 'function') return gl[PIXELS]();
-  const width = gl.drawingBufferWidth;
-  const height = gl.drawingBufferHeight;
-  const bound = gl.getParameter(gl.FRAMEBUFFER_BINDING);
-  const alignment = gl.getParameter(gl.PACK_ALIGNMENT);
-  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-  gl.pixelStorei(gl.PACK_ALIGNMENT, 1);
-  const bottomUp = new Uint8Array(width * height * 4);
-  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, bottomUp);
-  gl.pixelStorei(gl.PACK_ALIGNMENT, alignment);
-  gl.bindFramebuffer(gl.FRAMEBUFFER, bound);
-  const data = new Uint8ClampedArray(bottomUp.length);
-  const row = width * 4;
-  for (let y = 0; y < height; y++) {
-    data.set(bottomUp.subarray((height - 1 - y) * row, (height - y) * row), y * row);
-  }
-  return { width, height, data };
+  return { webglContexts: shownContexts };
 }
 
 module.exports = { installCanvas };
