@@ -9,8 +9,9 @@ needs to align it (``textAlign`` moves the origin by the advance width, ``textBa
 the em box or font box).  The shim composites the mask with its fill or stroke style.
 
 ``python3 -m pywebgl.pages.text < request.json`` is the same for a Node process without the
-bridge: stdin ``{"text": ..., "font": {...}}``, stdout one JSON line (the metrics, mask size
-and offset) then ``w*h`` mask bytes.  Bad input exits with status 1 and one line on stderr.
+bridge: stdin ``{"text": ..., "font": {...}, "stroke": width?}``, stdout one JSON line (the
+metrics, mask size and offset) then ``w*h`` mask bytes.  Bad input exits with status 1 and
+one line on stderr.
 """
 
 from __future__ import annotations
@@ -119,10 +120,12 @@ class TextRaster:
                 "metrics": self.metrics}
 
 
-def rasterize(text: str, font: Font) -> TextRaster:
+def rasterize(text: str, font: Font, stroke: float = 0.0) -> TextRaster:
     """The coverage mask and TextMetrics of ``text`` in ``font`` (HTML text preparation
-    algorithm: tabs and newlines become spaces)."""
-    from PIL import Image, ImageDraw
+    algorithm: tabs and newlines become spaces).  With ``stroke`` > 0 (a line width in px)
+    the mask is the glyph outlines' band instead (``strokeText``): the glyphs grown by half
+    the width minus the glyphs shrunk by it."""
+    from PIL import Image, ImageChops, ImageDraw, ImageFilter
 
     text = "".join(" " if c in "\t\n\f\r" else c for c in str(text)[:MAX_TEXT])
     size = min(font.size, MAX_SIZE_PX)
@@ -153,22 +156,34 @@ def rasterize(text: str, font: Font) -> TextRaster:
     }
     if size < 1.0 or right <= left or bottom <= top:
         return TextRaster(np.zeros((0, 0), np.uint8), 0, 0, metrics)
+    grow = max(1, round(stroke / 2)) if stroke > 0 else 0
+    left, top, right, bottom = left - grow, top - grow, right + grow, bottom + grow
     image = Image.new("L", (right - left, bottom - top), 0)
-    ImageDraw.Draw(image).text((-left, -top), text, fill=255, font=pil_font, anchor="ls")
+    draw = ImageDraw.Draw(image)
+    draw.text((-left, -top), text, fill=255, font=pil_font, anchor="ls")
+    if grow:
+        inner = image.filter(ImageFilter.MinFilter(2 * grow + 1))
+        outer = Image.new("L", image.size, 0)
+        ImageDraw.Draw(outer).text((-left, -top), text, fill=255, font=pil_font, anchor="ls",
+                                   stroke_width=grow, stroke_fill=255)
+        image = ImageChops.subtract(outer, inner)
     return TextRaster(np.asarray(image, dtype=np.uint8).copy(), int(left), int(top), metrics)
 
 
 @functools.lru_cache(maxsize=256)
-def _cached(text: str, font: Font) -> TextRaster:
-    return rasterize(text, font)
+def _cached(text: str, font: Font, stroke: float) -> TextRaster:
+    return rasterize(text, font, stroke)
 
 
 def rasterize_request(request: Any) -> TextRaster:
-    """``rasterize`` for a decoded ``{"text": str, "font": {...}}`` request (cached per
-    (text, font)); ValueError for a malformed one."""
+    """``rasterize`` for a decoded ``{"text": str, "font": {...}, "stroke": width?}`` request
+    (cached per (text, font, stroke)); ValueError for a malformed one."""
     if not isinstance(request, dict) or not isinstance(request.get("text"), str):
         raise ValueError('expected {"text": string, "font": {...}}')
-    return _cached(request["text"], Font.from_json(request.get("font", {})))
+    stroke = request.get("stroke", 0)
+    if not isinstance(stroke, (int, float)) or not math.isfinite(stroke) or stroke < 0:
+        raise ValueError(f"stroke must be a line width >= 0, not {stroke!r}")
+    return _cached(request["text"], Font.from_json(request.get("font", {})), float(stroke))
 
 
 def main() -> int:

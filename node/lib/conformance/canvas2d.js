@@ -4,11 +4,11 @@
 // images, canvases and ImageData with nearest-neighbour scaling, globalAlpha, 'source-over' and
 // 'copy' compositing, save/restore, translate/scale). The backing store is RGBA8 with straight
 // alpha, top-down, so getImageData returns it as is (HTML canvas: getImageData is unpremultiplied).
-// Text is not rendered (fillText/strokeText draw nothing, measureText is 0 wide: pages that
-// check text pixels fail there). Paths, gradients and rotation are not implemented; calling
-// them throws a clear error.
+// Text (font, textAlign, textBaseline, fillText, strokeText, measureText) is canvas2d-text.js.
+// Paths, gradients and rotation are not implemented; calling them throws a clear error.
 
 const { parseColor } = require('./css-color.js');
+const { installText, textState } = require('./canvas2d-text.js');
 
 // The pixel hook shared with the WebGL bridge: source[PIXELS]() → {width, height, data} with
 // data an RGBA Uint8Array/Uint8ClampedArray, top-down rows, straight alpha.
@@ -79,7 +79,18 @@ class CanvasRenderingContext2D {
     }
   }
   get strokeStyle() { return this._state.strokeStyleText; }
-  set strokeStyle(value) { this._state.strokeStyleText = String(value); }
+  set strokeStyle(value) {
+    const color = parseColor(String(value));
+    if (color) {
+      this._state.strokeStyle = color;
+      this._state.strokeStyleText = String(value);
+    }
+  }
+  get lineWidth() { return this._state.lineWidth; }
+  set lineWidth(value) {
+    const width = Number(value);
+    if (Number.isFinite(width) && width > 0) this._state.lineWidth = width; // HTML: others ignored
+  }
   get globalAlpha() { return this._state.globalAlpha; }
   set globalAlpha(value) {
     const alpha = Number(value);
@@ -89,8 +100,6 @@ class CanvasRenderingContext2D {
   set globalCompositeOperation(value) {
     if (value === 'source-over' || value === 'copy') this._state.composite = value;
   }
-  get font() { return this._state.font; }
-  set font(value) { this._state.font = String(value); }
   get imageSmoothingEnabled() { return this._state.smoothing; }
   set imageSmoothingEnabled(value) { this._state.smoothing = Boolean(value); }
 
@@ -241,9 +250,7 @@ class CanvasRenderingContext2D {
   }
 }
 
-CanvasRenderingContext2D.prototype.fillText = function fillText() {};
-CanvasRenderingContext2D.prototype.strokeText = function strokeText() {};
-CanvasRenderingContext2D.prototype.measureText = function measureText() { return { width: 0 }; };
+installText(CanvasRenderingContext2D);
 
 for (const name of ['beginPath', 'closePath', 'moveTo', 'lineTo', 'arc', 'rect', 'fill', 'stroke',
   'createLinearGradient', 'createRadialGradient',
@@ -255,8 +262,9 @@ for (const name of ['beginPath', 'closePath', 'moveTo', 'lineTo', 'arc', 'rect',
 
 function defaultState() {
   return {
-    fillStyle: [0, 0, 0, 1], fillStyleText: '#000000', strokeStyleText: '#000000',
-    font: '10px sans-serif', globalAlpha: 1, composite: 'source-over', smoothing: true, transform: [1, 1, 0, 0],
+    fillStyle: [0, 0, 0, 1], fillStyleText: '#000000', strokeStyle: [0, 0, 0, 1],
+    strokeStyleText: '#000000', lineWidth: 1, ...textState(), globalAlpha: 1,
+    composite: 'source-over', smoothing: true, transform: [1, 1, 0, 0],
   };
 }
 

@@ -6,7 +6,8 @@
 //  * readDrawingBuffer(gl): {width, height, data} of the default framebuffer, rows top-down;
 //  * present(gl): the canvas composited at the end of a frame (Symbol.for('pywebgl.present'));
 //  * attachPixelSource(proto, pixelsOf): makes elements TexImageSources for texImage2D;
-//  * decodeImage(bytes, url): {width, height, data: RGBA top-down, straight alpha} by Pillow.
+//  * decodeImage(bytes, url): {width, height, data: RGBA top-down, straight alpha} by Pillow;
+//  * rasterizeText(request): a 2D canvas's text mask and metrics (pywebgl/pages/text.py).
 
 const path = require('node:path');
 const { spawnSync } = require('node:child_process');
@@ -169,4 +170,27 @@ function encodeWithPython(type, width, height, data, quality) {
   return result.status === 0 ? result.stdout : null;
 }
 
-module.exports = { GLAdapter, PIXELS, REPO_ROOT, decodeWithPython, encodeWithPython, loadPackage };
+// A 2D canvas's text, {text, font: {families, size, bold, italic}, stroke?}: {w, h, left, top,
+// metrics, mask} (pywebgl/pages/text.py), over the package's bridge when there is one, else
+// from a short-lived python3 -m pywebgl.pages.text.  Throws Error if neither can draw it.
+function rasterizeText(request) {
+  const pkg = loadPackage();
+  if (pkg && typeof pkg.rasterizeText === 'function') return pkg.rasterizeText(request);
+  const python = process.env.PYWEBGL_PYTHON || 'python3';
+  const env = { ...process.env, PYTHONPATH: [REPO_ROOT, process.env.PYTHONPATH].filter(Boolean).join(path.delimiter) };
+  const result = spawnSync(python, ['-m', 'pywebgl.pages.text'], {
+    input: JSON.stringify(request), env, maxBuffer: 1 << 28, stdio: ['pipe', 'pipe', 'pipe'],
+  });
+  if (result.error) throw new Error(`cannot run ${python} to draw text: ${result.error.message}`);
+  if (result.status !== 0) {
+    throw new Error(String(result.stderr).trim().split('\n').pop() || `exit status ${result.status}`);
+  }
+  const out = result.stdout;
+  const newline = out.indexOf(10);
+  const header = JSON.parse(out.subarray(0, newline).toString('utf8'));
+  return { ...header, mask: new Uint8Array(out.subarray(newline + 1, newline + 1 + header.w * header.h)) };
+}
+
+module.exports = {
+  GLAdapter, PIXELS, REPO_ROOT, decodeWithPython, encodeWithPython, loadPackage, rasterizeText,
+};
