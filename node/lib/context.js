@@ -13,7 +13,7 @@ const extensions = require('./extensions')
 const { objArg, bufferArg, viewArg, float32Arg, int32Arg, conversion, lostValue } = require('./arguments')
 
 const STATE = Symbol('pywebgl.state')
-const OP = { READ_CANVAS: -7, RESIZE: -3, DESTROY: -4, PRESENT: -11, TRANSFER: -13 }
+const OP = { READ_CANVAS: -7, RESIZE: -3, DESTROY: -4, TASK_BOUNDARY: -10, PRESENT: -11, TRANSFER: -13, LOSS_PREVENTED: -14 }
 const CONTEXT_LOST_WEBGL = TABLE.constants.CONTEXT_LOST_WEBGL
 const MAX_BLOB = 2 ** 31 // no pywebgl buffer is larger: bigger data is OUT_OF_MEMORY
 const STACKGL = ['STACKGL_destroy_context', 'STACKGL_resize_drawingbuffer']
@@ -45,6 +45,18 @@ class ContextState {
     const b = this.bridge
     if (b.currentContext !== this.id) b.select(this.id)
     b.queue(text)
+  }
+
+  // A restore restoreContext() requested (or a prevented watchdog loss) happens in a later
+  // task (WebGL 1.0 section 5.15.3): Python runs it at the task boundary sent then, and the
+  // reply's "rs" fires webglcontextrestored.
+  scheduleRestore () {
+    if (this.restoreScheduled) return
+    this.restoreScheduled = true
+    setTimeout(() => {
+      this.restoreScheduled = false
+      if (this.lost && !this.destroyed && !this.bridge.dead) this.call(`,${OP.TASK_BOUNDARY}`, null)
+    }, 0)
   }
 
   // send the queue ending with this call; the decoded result
@@ -253,7 +265,14 @@ proto.getError = function getError () {
   const s = state(this)
   if (s.lost) {
     if (s.lostErrorPending) { s.lostErrorPending = false; return CONTEXT_LOST_WEBGL }
-    return 0
+    if (!s.callsWhileLost) return 0
+    // a WEBGL_lose_context call made while lost may have recorded an error (loseContext on a
+    // lost context: INVALID_OPERATION, WEBGL_lose_context): Python has it, after the
+    // CONTEXT_LOST_WEBGL this side may already have reported
+    let r = s.call(`,${GET_ERROR}`, 0)
+    if (r === CONTEXT_LOST_WEBGL) r = s.call(`,${GET_ERROR}`, 0)
+    if (!r) s.callsWhileLost = false
+    return r || 0
   }
   const r = s.call(`,${GET_ERROR}`, 0)
   if (s.lost) {
@@ -390,7 +409,14 @@ proto._markLost = function _markLost (reason) {
   if (s.lost) return
   s.lost = true
   s.lostErrorPending = true
-  dispatchContextEvent(s.canvas, 'webglcontextlost', reason)
+  // a listener's preventDefault() makes the context restorable (WebGL 1.0 section 5.15.3):
+  // Python, which decides restoreContext(), hears of it
+  dispatchContextEvent(s.canvas, 'webglcontextlost', reason, () => {
+    if (s.lost && !s.destroyed && !s.bridge.dead) {
+      s.queue(`,${OP.LOSS_PREVENTED}`)
+      s.scheduleRestore()
+    }
+  })
 }
 
 proto._markRestored = function _markRestored () {
@@ -406,7 +432,7 @@ proto._markRestored = function _markRestored () {
 }
 
 // fire webglcontextlost on the canvas in a later task, as a browser does (never throws)
-function dispatchContextEvent (canvas, type, reason) {
+function dispatchContextEvent (canvas, type, reason, onPrevented) {
   if (!canvas || typeof canvas.dispatchEvent !== 'function') return
   setImmediate(() => {
     try {
@@ -416,6 +442,7 @@ function dispatchContextEvent (canvas, type, reason) {
       const ev = new Ev(type, { cancelable: true, statusMessage: reason })
       if (ev.statusMessage === undefined) Object.defineProperty(ev, 'statusMessage', { value: reason })
       canvas.dispatchEvent(ev)
+      if (ev.defaultPrevented && onPrevented) onPrevented()
     } catch (e) {
       process.stderr.write(`pywebgl: ${type} listener failed: ${e && e.message}\n`)
     }
@@ -428,6 +455,11 @@ for (const [k, v] of Object.entries(TABLE.constants)) {
   Object.defineProperty(WebGLRenderingContext, k, { value: v, enumerable: true })
 }
 Object.defineProperty(proto, Symbol.toStringTag, { value: 'WebGLRenderingContext', configurable: true })
+// headless-gl's own members are not WebIDL operations: `for (name in gl)` does not see them
+// (conformance offscreencanvas/methods.html lists the context's enumerable functions)
+for (const name of ['resize', 'destroy', '_markLost', '_markRestored']) {
+  Object.defineProperty(proto, name, { enumerable: false })
+}
 
 function newContext (bridge, id, width, height, attrs, extensions, canvas) {
   const gl = new WebGLRenderingContext(TOKEN)

@@ -69,7 +69,9 @@ function generate (ext, m) {
   const lost = A.lostValue(m)
   const cls = m.returns.name
   if (m.name.startsWith('create') && m.args.length === 0 && classes[cls]) {
-    lines.push('if (s.lost) return null')
+    // lost: a new object Python never sees, as the context's own create* make (their IDL
+    // return types are not nullable; a destroy()ed context answers null)
+    lines.push(`if (s.lost) return s.destroyed ? null : new classes.${cls}(TOKEN, s.bridge.nextId++, this[CTX])`)
     lines.push('const id = s.bridge.nextId++')
     lines.push(`const obj = new classes.${cls}(TOKEN, id, this[CTX])`)
     lines.push('s.bridge.track(id, obj)')
@@ -77,7 +79,9 @@ function generate (ext, m) {
     lines.push('return obj')
   } else if (SYNC.has(ext)) {
     lines.push('if (s.bridge.dead || s.destroyed) return')
+    lines.push('if (s.lost) s.callsWhileLost = true')
     lines.push(`s.call(${text}, undefined)`)
+    if (m.name === 'restoreContext') lines.push('if (s.lost) s.scheduleRestore()')
   } else if (cls === 'undefined') {
     lines.push('if (s.lost) return')
     lines.push(`s.queue(${text})`)

@@ -140,7 +140,11 @@ test('a lost context: extension calls answer as WebGL says without reaching Pyth
   assert.equal(gl.isContextLost(), true, 'loseContext is synchronous')
   assert.equal(gl.getExtension('OES_vertex_array_object'), null)
   const [vaoExt, timer] = exts
-  assert.equal(vaoExt.createVertexArrayOES(), null)
+  // a create* call makes an object Python never sees (as Chromium does; the suite's
+  // context-lost pages expect one), which no is*() call recognises
+  const whileLost = vaoExt.createVertexArrayOES()
+  assert.ok(whileLost instanceof Object)
+  assert.equal(vaoExt.isVertexArrayOES(whileLost), false)
   assert.equal(vaoExt.isVertexArrayOES(null), false)
   assert.equal(vaoExt.bindVertexArrayOES(null), undefined)
   assert.equal(timer.getQueryEXT(timer.TIME_ELAPSED_EXT, timer.CURRENT_QUERY_EXT), null)

@@ -32,11 +32,14 @@ test('loseContext is synchronous; restore forgets every extension object but its
   assert.equal(gl.getError(), gl.CONTEXT_LOST_WEBGL)
   assert.equal(gl.getError(), gl.NO_ERROR)
   assert.equal(gl.getExtension('OES_standard_derivatives'), null)
-  lose.loseContext() // INVALID_OPERATION, reported after the restore
+  lose.loseContext() // on a lost context: INVALID_OPERATION
+  assert.equal(gl.getError(), gl.INVALID_OPERATION)
   await new Promise(resolve => setImmediate(resolve))
+  const restored = new Promise(resolve => canvas.addEventListener('webglcontextrestored', resolve))
   lose.restoreContext()
+  assert.equal(gl.isContextLost(), true, 'restored in a later task (WebGL 1.0 5.15.3)')
+  await restored
   assert.equal(gl.isContextLost(), false)
-  await new Promise(resolve => setImmediate(resolve))
   assert.deepEqual(events, ['webglcontextlost', 'webglcontextrestored'])
   assert.equal(gl.getExtension('WEBGL_lose_context'), lose, 'kept across the restore')
   const again = gl.getExtension('OES_standard_derivatives')

@@ -99,7 +99,8 @@ test('the bridge dying in the middle of a value call returns the lost default', 
 test('loss reported by pywebgl itself (WEBGL_lose_context) reaches JavaScript', { timeout: 60000 }, async (t) => {
   const canvas = new EventTarget()
   let fired = 0
-  canvas.addEventListener('webglcontextlost', () => fired++)
+  // a listener's preventDefault() is what makes the context restorable (WebGL 1.0 5.15.3)
+  canvas.addEventListener('webglcontextlost', (e) => { fired++; e.preventDefault() })
   const gl = createContext(2, 2, {}, { canvas })
   const ext = gl.getExtension('WEBGL_lose_context')
   if (!ext) {
@@ -115,12 +116,14 @@ test('loss reported by pywebgl itself (WEBGL_lose_context) reaches JavaScript', 
   let restored = 0
   canvas.addEventListener('webglcontextrestored', () => restored++)
   const whileLost = gl.createTexture()
+  const restoredEvent = new Promise(resolve => canvas.addEventListener('webglcontextrestored', resolve))
   ext.restoreContext() // reaches Python although the context is lost
+  assert.equal(gl.isContextLost(), true, 'the restore runs in a later task')
+  await restoredEvent
   assert.equal(gl.isContextLost(), false)
+  assert.equal(restored, 1)
   // an object made while lost belongs to no context Python knows: another context's object
   gl.bindTexture(gl.TEXTURE_2D, whileLost)
   assert.equal(gl.getError(), gl.INVALID_OPERATION)
   assert.equal(gl.isTexture(whileLost), false)
-  await new Promise(resolve => setImmediate(resolve))
-  assert.equal(restored, 1)
 })

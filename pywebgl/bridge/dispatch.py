@@ -25,6 +25,7 @@ from pywebgl.bridge import wire
 from pywebgl.bridge.ext_calls import OP_EXT_METHOD, ExtensionCalls
 from pywebgl.webgl import idl
 from pywebgl.webgl.canvas import Canvas
+from pywebgl.webgl.context_loss import prevent_loss_default
 from pywebgl.webgl.image_bitmap import ImageBitmap
 from pywebgl.webgl.objects import WebGLActiveInfo, WebGLShaderPrecisionFormat
 from pywebgl.webgl.timer_queries import task_boundary
@@ -32,14 +33,16 @@ from pywebgl.webgl.timer_queries import task_boundary
 # bridge operations (negative codes) and their argument counts
 OP_SELECT, OP_CREATE, OP_RESIZE, OP_DESTROY = -1, -2, -3, -4
 OP_EXT_CALL, OP_DECODE_IMAGE, OP_READ_CANVAS, OP_RELEASE = -5, -6, -7, -8
-OP_TASK_BOUNDARY = -10  # the Node event loop turned (timer query results become available)
+OP_TASK_BOUNDARY = -10  # the Node event loop turned (timer query results, requested restores)
 OP_PRESENT = -11  # the window composited the canvas (Canvas.present, WebGL 1.0 section 2.2)
 OP_RASTERIZE_TEXT = -12  # [request JSON]: a 2D canvas's text mask (pywebgl.pages.text)
 OP_TRANSFER = -13  # read the canvas, then clear it (OffscreenCanvas transferToImageBitmap)
+OP_LOSS_PREVENTED = -14  # a page's webglcontextlost listener called preventDefault()
 OP_ARITY = {
     OP_SELECT: 1, OP_CREATE: 4, OP_RESIZE: 2, OP_DESTROY: 0,
     OP_EXT_CALL: 3, OP_DECODE_IMAGE: 1, OP_READ_CANVAS: 0, OP_RELEASE: 1,
     OP_TASK_BOUNDARY: 0, OP_PRESENT: 0, OP_RASTERIZE_TEXT: 1, OP_TRANSFER: 0,
+    OP_LOSS_PREVENTED: 0,
 }  # fmt: skip
 
 _BUFFER_TYPES = {"AllowSharedBufferSource", "BufferSource", "ArrayBufferView"}
@@ -162,10 +165,10 @@ class Session:
 
     def _create(self, ctx_id: int, width: int, height: int, attrs: Any) -> dict[str, Any]:
         canvas = Canvas(int(width), int(height))
-        # The page's own webglcontextlost listeners run later, in JavaScript, so they cannot
-        # veto restoration here: the Python canvas always allows it, and the bridge restores
-        # a requested context as a browser's event loop would (after the extension call).
-        canvas.addEventListener("webglcontextlost", lambda event: event.preventDefault())
+        # The page's own webglcontextlost listeners run later, in JavaScript: one that calls
+        # preventDefault() sends OP_LOSS_PREVENTED, which makes the context restorable (and
+        # restores one lost by the draw watchdog); the bridge restores a requested context at
+        # the next OP_TASK_BOUNDARY, as a browser's event loop would, in a later task.
         ctx = canvas.getContext("webgl", attrs if isinstance(attrs, dict) else None)
         self.canvases[ctx_id] = canvas
         self.contexts[ctx_id] = ctx
@@ -225,10 +228,21 @@ class Session:
             from pywebgl.bridge.images import rasterize_text
 
             return rasterize_text(args[0])
+        if code == OP_LOSS_PREVENTED:
+            ctx = self.contexts.get(ctx_id)
+            if ctx is not None:
+                prevent_loss_default(ctx)
+            return None
         if code == OP_TASK_BOUNDARY:
+            # timer query results become available; a restore WEBGL_lose_context.
+            # restoreContext() requested happens now, as a browser's event loop runs it in a
+            # later task (the context stays lost until then: context-lost-restored.html)
             ctx = self.contexts.get(ctx_id)
             if ctx is not None:
                 task_boundary(ctx)
+            canvas = self.canvases.get(ctx_id)
+            if canvas is not None:
+                canvas.process_pending_restore()
             return None
         if code == OP_PRESENT:
             canvas = self.canvases.get(ctx_id)
@@ -254,16 +268,7 @@ class Session:
         if not callable(fn):
             raise BridgeTypeError(f"{ext_name}.{method} is not a function")
         plain = [self.objects.get(a["o"]) if isinstance(a, dict) and "o" in a else a for a in args]
-        result = fn(*plain)
-        self._after_extension_call()
-        return result
-
-    def _after_extension_call(self) -> None:
-        # a restore WEBGL_lose_context.restoreContext() requested happens once the call
-        # returns, as a browser's event loop would run it (see _create)
-        canvas = self.canvases.get(self.current_id)
-        if canvas is not None:
-            canvas.process_pending_restore()
+        return fn(*plain)
 
     # -- a batch -------------------------------------------------------------------------------
     def run(self, calls: list[Any], blobs: list[Any], want_reply: bool) -> tuple[str, list[bytes]]:
@@ -299,8 +304,6 @@ class Session:
                         args = calls[i + 1 : i + 1 + k]
                         i += 1 + k
                         result = self.ext_calls.call(args, blobs)
-                        if self.ext_calls.may_restore[args[1]]:
-                            self._after_extension_call()
                         if ctx.__class__ is not ctx_class:  # lost or restored by that call
                             bound, ctx, ctx_class = self._rebind()
                     else:

@@ -35,8 +35,6 @@ class ExtensionCalls:
         self.operations = self.table.operations
         self.creates = [op.creates for op in self.operations]
         self.arity = [len(op.args) + (1 if op.creates else 0) for op in self.operations]
-        # calls after which a requested restore runs (WEBGL_lose_context.restoreContext)
-        self.may_restore = [op.extension == "WEBGL_lose_context" for op in self.operations]
         self.steps = [self._steps(op) for op in self.operations]
         self._foreigners: dict[str, Any] = {}
 

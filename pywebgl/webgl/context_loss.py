@@ -125,6 +125,7 @@ class LossState:
         self.error_pending = False  # CONTEXT_LOST_WEBGL not yet returned by getError
         self.event: WebGLContextEvent | None = None  # the last webglcontextlost event
         self.restore_requested = False
+        self.auto_restore = False  # restore once the loss event is default-prevented
         self.live_class: type | None = None
 
 
@@ -162,6 +163,7 @@ def lose_context(ctx: Any, status_message: str = "", *, auto_restore: bool = Fal
     st.lost = True
     st.error_pending = True
     st.restore_requested = False
+    st.auto_restore = auto_restore
     st.live_class = type(ctx)
     ctx.__class__ = lost_class(type(ctx))
     event = WebGLContextEvent(CONTEXT_LOST, status_message, cancelable=True)
@@ -170,6 +172,16 @@ def lose_context(ctx: Any, status_message: str = "", *, auto_restore: bool = Fal
     if auto_restore and event.defaultPrevented:
         st.restore_requested = True
     return True
+
+
+def prevent_loss_default(ctx: Any) -> None:
+    """A listener outside Python (a page of the Node package) called ``preventDefault()`` on
+    the current loss's ``webglcontextlost`` event: the context may be restored (5.15.3)."""
+    st = ctx.__dict__.get("_loss")
+    if st is not None and st.lost and st.event is not None:
+        st.event.preventDefault()
+        if st.auto_restore:
+            st.restore_requested = True
 
 
 def request_restore(ctx: Any) -> bool:

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pywebgl.bridge.dispatch import OP_SELECT
+from pywebgl.bridge.dispatch import OP_LOSS_PREVENTED, OP_SELECT, OP_TASK_BOUNDARY
 from pywebgl.bridge.ext_calls import OP_EXT_METHOD
 from pywebgl.webgl import enums as E
 from pywebgl.webgl.extensions import table as ext_table
@@ -33,7 +33,14 @@ def test_lose_and_restore_through_the_extension_object():
     assert reply["r"] is True and reply["l"] == [cid]
     reply, _ = client.send([OP_SELECT, cid, OP_EXT_METHOD, ext["o"], lose, client.op("getError")])
     assert reply["r"] == E.CONTEXT_LOST_WEBGL  # loseContext on a lost context: its error waits
-    reply, _ = client.send([OP_SELECT, cid, OP_EXT_METHOD, ext["o"], restore, client.op("isContextLost")])
+    # without the page's preventDefault() on webglcontextlost, no restore (WebGL 1.0 5.15.3)
+    reply, _ = client.send([OP_SELECT, cid, OP_EXT_METHOD, ext["o"], restore, client.op("getError")])
+    assert reply["r"] == E.INVALID_OPERATION
+    # with it, restoreContext() schedules the restore: still lost until the next task boundary
+    reply, _ = client.send([OP_SELECT, cid, OP_LOSS_PREVENTED, OP_EXT_METHOD, ext["o"], restore,
+                            client.op("isContextLost")])
+    assert reply["r"] is True
+    reply, _ = client.send([OP_SELECT, cid, OP_TASK_BOUNDARY, client.op("isContextLost")])
     assert reply["r"] is False and reply["rs"] == [cid]
 
 
