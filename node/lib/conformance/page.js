@@ -16,11 +16,7 @@ const { installCanvas } = require('./canvas.js');
 const { installImages } = require('./images.js');
 const { installWorkers } = require('./worker.js');
 const { installCompositing } = require('./compositing.js');
-const { bridgePackage } = require('./webgl.js');
-
-const WEBGL_CLASSES = ['WebGLRenderingContext', 'WebGLBuffer', 'WebGLFramebuffer',
-  'WebGLProgram', 'WebGLRenderbuffer', 'WebGLShader', 'WebGLTexture', 'WebGLUniformLocation',
-  'WebGLActiveInfo', 'WebGLShaderPrecisionFormat', 'WebGLObject', 'WebGLContextEvent'];
+const { webglClasses } = require('./webgl.js');
 
 // window.postMessage to itself with `event.source === window` (jsdom leaves source null):
 // webgl-test-utils.js's setZeroTimeout, which most async pages step with, checks it.
@@ -59,11 +55,7 @@ function installClosureLoader(window, log) {
 // The WebGL interfaces as window globals (pages test `instanceof` and read constants off
 // WebGLRenderingContext), when the pywebgl Node package provides them.
 function installWebGLClasses(window) {
-  const pkg = bridgePackage();
-  if (!pkg) return;
-  for (const name of WEBGL_CLASSES) {
-    if (pkg[name] !== undefined) window[name] = pkg[name];
-  }
+  Object.assign(window, webglClasses());
 }
 
 // Scripts, stylesheets and frames come from local files only; anything else fails clearly.

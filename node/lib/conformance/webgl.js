@@ -9,6 +9,10 @@
 const path = require('path');
 const { GLAdapter } = require('../page/gl-adapter.js');
 
+const WEBGL_CLASSES = ['WebGLRenderingContext', 'WebGLBuffer', 'WebGLFramebuffer',
+  'WebGLProgram', 'WebGLRenderbuffer', 'WebGLShader', 'WebGLTexture', 'WebGLUniformLocation',
+  'WebGLActiveInfo', 'WebGLShaderPrecisionFormat', 'WebGLObject', 'WebGLContextEvent'];
+
 let loaded;
 const ADAPTER = Symbol('pywebgl.conformance.adapter');
 
@@ -56,4 +60,16 @@ function decodeImage(bytes) {
   return new GLAdapter(() => {}).decodeImage(bytes);
 }
 
-module.exports = { createWebGL, resizeWebGL, decodeImage, bridgePackage };
+// The WebGL interfaces the package provides, by name (a window's or a worker's globals:
+// pages test `instanceof` and read constants off WebGLRenderingContext).
+function webglClasses() {
+  const pkg = bridgePackage();
+  const classes = {};
+  if (!pkg) return classes;
+  for (const name of WEBGL_CLASSES) {
+    if (pkg[name] !== undefined) classes[name] = pkg[name];
+  }
+  return classes;
+}
+
+module.exports = { createWebGL, resizeWebGL, decodeImage, bridgePackage, webglClasses };

@@ -1,86 +1,116 @@
 'use strict';
 // Dedicated workers (`new Worker(url)`) for the conformance window, on Node's worker_threads:
-// the script (a local file, resolved against the document) runs in a thread of its own whose
-// global scope has `self`, `postMessage(data, transfer)`, `onmessage` / `addEventListener`,
-// `importScripts(...)` and `close()`.  Messages go both ways by the structured clone
-// worker_threads does (with transfer lists: a transferred ArrayBuffer is detached), and
+// the script (a local file resolved against the document, or a blob: URL made by
+// URL.createObjectURL) runs in a thread of its own whose global scope worker-scope.js makes
+// (self, postMessage, onmessage, importScripts, close, OffscreenCanvas, nested workers).
+// Messages go both ways by worker_threads' structured clone (with transfer lists: a
+// transferred ArrayBuffer is detached; ImageBitmaps as worker-messages.js carries them) and
 // arrive as `message` events in a later task.  A worker's uncaught error is an `error` event
 // on its Worker.  A window that goes away terminates its workers (HTML: a dedicated worker
 // lives as long as its owner document).
 
+const path = require('path');
 const { Worker: ThreadWorker } = require('worker_threads');
 const { fileURLToPath } = require('url');
+const { encodeMessage, decodeMessage } = require('./worker-messages.js');
 
-// The worker's side: a WorkerGlobalScope on the thread's global, then the script.
-const BOOT = `
-const { parentPort, workerData } = require('worker_threads');
-const fs = require('fs');
-const vm = require('vm');
-const { fileURLToPath } = require('url');
-const scope = globalThis;
-const listeners = [];
-scope.self = scope;
-scope.location = { href: workerData.url, toString() { return workerData.url; } };
-scope.postMessage = (data, transfer) => parentPort.postMessage(data, transfer || []);
-scope.close = () => { parentPort.close(); process.exit(0); };
-scope.addEventListener = (type, fn) => { if (type === 'message') listeners.push(fn); };
-scope.removeEventListener = (type, fn) => {
-  const k = listeners.indexOf(fn);
-  if (type === 'message' && k >= 0) listeners.splice(k, 1);
-};
-scope.onmessage = null;
-scope.importScripts = (...urls) => {
-  for (const url of urls) {
-    const href = new URL(url, workerData.url).href;
-    vm.runInThisContext(fs.readFileSync(fileURLToPath(href), 'utf8'), { filename: href });
-  }
-};
-parentPort.on('message', (data) => {
-  const event = { type: 'message', data, target: scope };
-  if (typeof scope.onmessage === 'function') scope.onmessage(event);
-  for (const fn of listeners.slice()) fn(event);
-});
-vm.runInThisContext(fs.readFileSync(fileURLToPath(workerData.url), 'utf8'), { filename: workerData.url });
-`;
+const SCOPE = path.join(__dirname, 'worker-scope.js');
 
-function installWorkers(window) {
-  const live = new Set();
-
-  class Worker extends window.EventTarget {
+// The Worker class of a global: `env` = {EventTarget, messageEvent(data), errorEvent(error),
+// securityError(message), script(href) → Promise<source text> for a blob: URL, baseURL()}.
+function defineWorker(env, live) {
+  return class Worker extends env.EventTarget {
     constructor(url) {
       super();
-      const href = new URL(String(url), window.document.baseURI).href;
-      if (!href.startsWith('file:')) throw new window.DOMException(`Worker: only local scripts (${href})`, 'SecurityError');
-      fileURLToPath(href); // throws for a malformed file URL
+      const href = new URL(String(url), env.baseURL()).href;
+      if (!href.startsWith('file:') && !href.startsWith('blob:')) throw env.securityError(`Worker: only local scripts (${href})`);
+      if (href.startsWith('file:')) fileURLToPath(href); // throws for a malformed file URL
       this.onmessage = null;
       this.onerror = null;
-      this.thread = new ThreadWorker(BOOT, { eval: true, workerData: { url: href } });
+      this.thread = null;
+      this.pending = []; // messages posted before a blob: script has been read
+      this.terminated = false;
       live.add(this);
+      if (href.startsWith('file:')) this.start(href, null);
+      else {
+        env.script(href).then((source) => this.start(href, source),
+          (error) => this.fail(new Error(`Worker: cannot read ${href}: ${error && error.message}`)));
+      }
+    }
+
+    start(href, source) {
+      if (this.terminated) return;
+      // A worker's WebGL contexts get a Python bridge of their own (one per thread): without
+      // the compiled kernels, whose loading costs seconds a worker's small canvases never
+      // win back, unless PYWEBGL_COMPILED says otherwise (the same pixels either way).
+      const threadEnv = { ...process.env, PYWEBGL_COMPILED: process.env.PYWEBGL_COMPILED ?? '0' };
+      this.thread = new ThreadWorker(SCOPE, { workerData: { url: href, source }, env: threadEnv });
       this.thread.on('message', (data) => {
-        const event = new window.MessageEvent('message', { data });
+        const event = env.messageEvent(decodeMessage(data));
         if (typeof this.onmessage === 'function') this.onmessage.call(this, event);
         this.dispatchEvent(event);
       });
-      this.thread.on('error', (error) => {
-        const event = new window.ErrorEvent('error', { message: String(error && error.message), error });
-        if (typeof this.onerror === 'function') this.onerror.call(this, event);
-        this.dispatchEvent(event);
-      });
+      this.thread.on('error', (error) => this.fail(error));
       this.thread.on('exit', () => live.delete(this));
+      for (const [message, list] of this.pending.splice(0)) this.thread.postMessage(message, list);
+    }
+
+    fail(error) {
+      const event = env.errorEvent(error);
+      if (typeof this.onerror === 'function') this.onerror.call(this, event);
+      this.dispatchEvent(event);
     }
 
     postMessage(data, transfer) {
-      const list = Array.isArray(transfer) ? transfer : transfer && transfer.transfer ? transfer.transfer : [];
-      this.thread.postMessage(data, list);
+      const [message, list] = encodeMessage(data, transfer);
+      if (this.thread) this.thread.postMessage(message, list);
+      else if (!this.terminated) this.pending.push([message, list]);
     }
 
     terminate() {
+      this.terminated = true;
       live.delete(this);
-      this.thread.terminate();
+      if (this.thread) this.thread.terminate();
     }
-  }
+  };
+}
 
-  window.Worker = Worker;
+// URL.createObjectURL / revokeObjectURL for the window's Blobs (jsdom has neither): a blob:
+// URL names the Blob until revoked; a Worker reads its script from it.
+function installBlobURLs(window) {
+  const blobs = new Map();
+  let next = 1;
+  window.URL.createObjectURL = function createObjectURL(blob) {
+    if (!(blob instanceof window.Blob)) throw new window.TypeError("Failed to execute 'createObjectURL' on 'URL': Overload resolution failed.");
+    const url = `blob:${window.location.origin === 'null' ? 'null' : window.location.origin}/pywebgl-${next++}`;
+    blobs.set(url, blob);
+    return url;
+  };
+  window.URL.revokeObjectURL = function revokeObjectURL(url) { blobs.delete(String(url)); };
+  return (href) => new Promise((resolve, reject) => {
+    const blob = blobs.get(href);
+    if (!blob) {
+      reject(new Error('no such blob URL'));
+      return;
+    }
+    const reader = new window.FileReader();
+    reader.onload = () => resolve(String(reader.result));
+    reader.onerror = () => reject(reader.error || new Error('FileReader failed'));
+    reader.readAsText(blob);
+  });
+}
+
+function installWorkers(window) {
+  const live = new Set();
+  const script = installBlobURLs(window);
+  window.Worker = defineWorker({
+    EventTarget: window.EventTarget,
+    messageEvent: (data) => new window.MessageEvent('message', { data }),
+    errorEvent: (error) => new window.ErrorEvent('error', { message: String(error && error.message), error }),
+    securityError: (message) => new window.DOMException(message, 'SecurityError'),
+    script,
+    baseURL: () => window.document.baseURI,
+  }, live);
   const close = window.close;
   window.close = function closeWindow(...args) {
     for (const worker of [...live]) worker.terminate();
@@ -88,4 +118,4 @@ function installWorkers(window) {
   };
 }
 
-module.exports = { installWorkers };
+module.exports = { installWorkers, defineWorker };
