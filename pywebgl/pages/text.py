@@ -134,18 +134,37 @@ def rasterize(text: str, font: Font, stroke: float = 0.0) -> TextRaster:
     scale = size / max(size, 1.0)  # sizes below 1 px: metrics scaled, nothing visible drawn
     ascent, descent = (float(v) for v in pil_font.getmetrics())
     width = float(pil_font.getlength(text)) if text else 0.0
-    if text.strip():
+    # Pillow's box holds the glyph cells; the ink inside it gives the actual bounding box
+    grow = max(1, round(stroke / 2)) if stroke > 0 else 0
+    if text.strip() and size >= 1.0:
         left, top, right, bottom = pil_font.getbbox(text, anchor="ls")
+        left, top, right, bottom = left - grow, top - grow, right + grow, bottom + grow
     else:
         left = top = right = bottom = 0
+    mask = np.zeros((0, 0), np.uint8)
+    ink = (0, 0, 0, 0)  # left, top, right, bottom of the fill's ink, from the origin
+    if right > left and bottom > top:
+        fill = Image.new("L", (right - left, bottom - top), 0)
+        ImageDraw.Draw(fill).text((-left, -top), text, fill=255, font=pil_font, anchor="ls")
+        mask = np.asarray(fill, dtype=np.uint8).copy()
+        rows, cols = np.nonzero(mask.any(axis=1))[0], np.nonzero(mask.any(axis=0))[0]
+        if rows.size:
+            ink = (left + int(cols[0]), top + int(rows[0]), left + int(cols[-1]) + 1,
+                   top + int(rows[-1]) + 1)
+        if grow:  # the outline band: the glyphs grown by `grow` minus the glyphs shrunk by it
+            inner = fill.filter(ImageFilter.MinFilter(2 * grow + 1))
+            outer = Image.new("L", fill.size, 0)
+            ImageDraw.Draw(outer).text((-left, -top), text, fill=255, font=pil_font, anchor="ls",
+                                       stroke_width=grow, stroke_fill=255)
+            mask = np.asarray(ImageChops.subtract(outer, inner), dtype=np.uint8).copy()
     # the em box: the font's ascent:descent split of one em (CSS em square)
     em_ascent = size * ascent / (ascent + descent) if ascent + descent > 0 else size * 0.8
     metrics = {
         "width": width * scale,
-        "actualBoundingBoxLeft": float(-left) * scale,
-        "actualBoundingBoxRight": float(right) * scale,
-        "actualBoundingBoxAscent": float(-top) * scale,
-        "actualBoundingBoxDescent": float(bottom) * scale,
+        "actualBoundingBoxLeft": float(-ink[0]) * scale,
+        "actualBoundingBoxRight": float(ink[2]) * scale,
+        "actualBoundingBoxAscent": float(-ink[1]) * scale,
+        "actualBoundingBoxDescent": float(ink[3]) * scale,
         "fontBoundingBoxAscent": ascent * scale,
         "fontBoundingBoxDescent": descent * scale,
         "emHeightAscent": em_ascent,
@@ -154,20 +173,9 @@ def rasterize(text: str, font: Font, stroke: float = 0.0) -> TextRaster:
         "alphabeticBaseline": 0.0,
         "ideographicBaseline": -descent * scale,
     }
-    if size < 1.0 or right <= left or bottom <= top:
+    if not mask.any():
         return TextRaster(np.zeros((0, 0), np.uint8), 0, 0, metrics)
-    grow = max(1, round(stroke / 2)) if stroke > 0 else 0
-    left, top, right, bottom = left - grow, top - grow, right + grow, bottom + grow
-    image = Image.new("L", (right - left, bottom - top), 0)
-    draw = ImageDraw.Draw(image)
-    draw.text((-left, -top), text, fill=255, font=pil_font, anchor="ls")
-    if grow:
-        inner = image.filter(ImageFilter.MinFilter(2 * grow + 1))
-        outer = Image.new("L", image.size, 0)
-        ImageDraw.Draw(outer).text((-left, -top), text, fill=255, font=pil_font, anchor="ls",
-                                   stroke_width=grow, stroke_fill=255)
-        image = ImageChops.subtract(outer, inner)
-    return TextRaster(np.asarray(image, dtype=np.uint8).copy(), int(left), int(top), metrics)
+    return TextRaster(mask, int(left), int(top), metrics)
 
 
 @functools.lru_cache(maxsize=256)
