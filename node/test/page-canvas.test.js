@@ -67,3 +67,33 @@ test('capture without a WebGL context says so', async () => {
   assert.throws(() => page.capture(), /no WebGL context/);
   page.close();
 });
+
+test('OffscreenCanvas: WebGL through the adapter with the forced attributes, 2D by the software shim, never captured', async () => {
+  const { page, adapter } = await open(`<script>
+    var off = new OffscreenCanvas(8, 4);
+    var gl = off.getContext('webgl', { antialias: true, alpha: false });
+    var again = off.getContext('webgl');
+    var none = off.getContext('2d');
+    off.width = 16;
+    var flat = new OffscreenCanvas(2, 1);
+    var ctx = flat.getContext('2d');
+    ctx.fillStyle = '#00ff00';
+    ctx.fillRect(0, 0, 2, 1);
+    var bitmap = flat.transferToImageBitmap();
+    var cleared = ctx.getImageData(0, 0, 1, 1).data.join(',');
+  </script>`);
+  const w = page.window;
+  assert.equal(w.gl, w.again);
+  assert.equal(w.none, null);
+  assert.equal(adapter.created.length, 1);
+  const gl = adapter.created[0];
+  assert.equal(gl.canvas, w.off);
+  assert.deepEqual([gl.width, gl.height], [8, 4]);
+  assert.deepEqual(gl.attributes, { antialias: false, alpha: false, preserveDrawingBuffer: true });
+  assert.deepEqual(adapter.resizes.map(([g, width, height]) => [g === gl, width, height]), [[true, 16, 4]]);
+  assert.equal(page.gl, null, 'an OffscreenCanvas is not the page\'s canvas');
+  assert.ok(w.bitmap instanceof w.ImageBitmap);
+  assert.deepEqual([w.bitmap.width, w.bitmap.height], [2, 1]);
+  assert.equal(w.cleared, '0,0,0,0');
+  page.close();
+});

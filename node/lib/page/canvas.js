@@ -12,6 +12,12 @@
 //    WebGL 1.0 section 2.2), through gl.resize(w, h).
 //  * a canvas without width/height attributes is 300x150 (HTML), or the runtime's default size
 //    (`pywebgl js --size WxH`).
+//  * OffscreenCanvas (../conformance/offscreen-canvas.js, shared with the conformance window):
+//    'webgl' through the adapter with the forced attributes, '2d' the conformance window's
+//    software shim; never presented or captured (it is in no document).
+
+const { defineOffscreenCanvas } = require('../conformance/offscreen-canvas.js');
+const { ImageBitmap } = require('../image-bitmap.js');
 
 const WEBGL_NAMES = new Set(['webgl', 'experimental-webgl']);
 
@@ -89,6 +95,12 @@ function installCanvas(window, runtime, adapter, options) {
     const entry = contexts.get(canvas);
     return entry ? adapter.readDrawingBuffer(entry.gl, { defaultFramebuffer: true }) : null;
   });
+
+  window.OffscreenCanvas = defineOffscreenCanvas(window, {
+    create: (host, attrs) => adapter.createContext(host, host.width, host.height, { ...attrs, ...forced }),
+    resize: (gl, width, height) => adapter.resize(gl, width, height),
+  }, { report: (message) => runtime.report(message) });
+  if (typeof window.ImageBitmap !== 'function') window.ImageBitmap = ImageBitmap;
 
   return { contextOf: (canvas) => (contexts.get(canvas) || {}).gl || null };
 }
