@@ -19,6 +19,7 @@ const { createWebGL, resizeWebGL, webglClasses } = require('./webgl.js');
 const { defineWorker } = require('./worker.js');
 const { encodeMessage, decodeMessage } = require('./worker-messages.js');
 const { ImageBitmap } = require('../image-bitmap.js');
+const { bridgePid, getBridge } = require('../bridge.js');
 
 const FRAME_MS = 1000 / 60;
 
@@ -31,12 +32,27 @@ function installScope(scope, url) {
     parentPort.close();
     process.exit(0);
   };
-  scope.addEventListener = (type, fn) => { if (type === 'message') listeners.push(fn); };
+  // The thread ends once nothing is left to run and nobody listens for messages (a browser
+  // keeps such a worker, but nothing it could do is observable); a listener keeps it.
+  let onmessage = null;
+  const keepAlive = () => (onmessage || listeners.length ? parentPort.ref() : parentPort.unref());
+  scope.addEventListener = (type, fn) => {
+    if (type === 'message') listeners.push(fn);
+    keepAlive();
+  };
   scope.removeEventListener = (type, fn) => {
     const k = listeners.indexOf(fn);
     if (type === 'message' && k >= 0) listeners.splice(k, 1);
+    keepAlive();
   };
-  scope.onmessage = null;
+  Object.defineProperty(scope, 'onmessage', {
+    configurable: true,
+    get: () => onmessage,
+    set: (fn) => {
+      onmessage = typeof fn === 'function' ? fn : null;
+      keepAlive();
+    },
+  });
   scope.importScripts = (...urls) => {
     for (const item of urls) {
       const href = new URL(item, url).href;
@@ -45,8 +61,13 @@ function installScope(scope, url) {
   };
   parentPort.on('message', (data) => {
     const event = new MessageEvent('message', { data: decodeMessage(data) });
-    if (typeof scope.onmessage === 'function') scope.onmessage(event);
+    if (onmessage) onmessage.call(scope, event);
     for (const fn of listeners.slice()) fn(event);
+  });
+  keepAlive();
+  // ending, the thread's Python bridge goes too (its pipes closed: Python reads end-of-file)
+  process.on('exit', () => {
+    if (bridgePid() !== null) getBridge().die('the worker ended');
   });
 
   // animation frames on a 60 Hz grid of the thread's clock (nothing is presented: a worker's
