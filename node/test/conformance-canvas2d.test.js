@@ -115,3 +115,40 @@ test('a size change resets the bitmap; unsupported drawing says so', () => {
   assert.deepEqual(pixel(ctx, 0, 0), [0, 0, 0, 0]);
   assert.throws(() => ctx.arc(0, 0, 1, 0, 1), /not implemented/);
 });
+
+test('rectangle paths: fill covers the union once, stroke and strokeRect outline with lineWidth', () => {
+  const ctx = new CanvasRenderingContext2D(canvas(8, 8));
+  ctx.fillStyle = 'rgba(255, 0, 0, 0.5)';
+  ctx.beginPath();
+  ctx.rect(0, 0, 4, 4);
+  ctx.rect(2, 2, 4, 4); // overlaps the first: still composited once
+  ctx.fill();
+  assert.deepEqual(pixel(ctx, 1, 1), pixel(ctx, 3, 3));
+  assert.deepEqual(pixel(ctx, 6, 6), [0, 0, 0, 0]);
+  ctx.beginPath();
+  ctx.fill(); // an empty path draws nothing
+  assert.deepEqual(pixel(ctx, 6, 6), [0, 0, 0, 0]);
+
+  const box = new CanvasRenderingContext2D(canvas(8, 8));
+  box.strokeStyle = '#0000ff';
+  box.lineWidth = 2;
+  box.strokeRect(2, 2, 4, 4); // edges 2 px wide centred on x = 2 and 6, y = 2 and 6
+  assert.deepEqual(pixel(box, 1, 1), [0, 0, 255, 255]);
+  assert.deepEqual(pixel(box, 6, 4), [0, 0, 255, 255]);
+  assert.deepEqual(pixel(box, 4, 4), [0, 0, 0, 0], 'hollow');
+  assert.deepEqual(pixel(box, 0, 0), [0, 0, 0, 0]);
+  box.lineWidth = -1; // ignored (HTML)
+  assert.equal(box.lineWidth, 2);
+
+  const moved = new CanvasRenderingContext2D(canvas(8, 8));
+  moved.translate(4, 4);
+  moved.beginPath();
+  moved.rect(0, 0, 2, 2);
+  moved.resetTransform(); // the rectangle was fixed when added
+  moved.strokeStyle = '#00ff00';
+  moved.stroke();
+  moved.fill();
+  assert.deepEqual(pixel(moved, 4, 4), [0, 0, 0, 255]);
+  assert.deepEqual(pixel(moved, 1, 1), [0, 0, 0, 0]);
+  assert.throws(() => moved.lineTo(1, 1), /not implemented/);
+});

@@ -4,11 +4,13 @@
 // images, canvases and ImageData with nearest-neighbour scaling, globalAlpha, 'source-over' and
 // 'copy' compositing, save/restore, translate/scale). The backing store is RGBA8 with straight
 // alpha, top-down, so getImageData returns it as is (HTML canvas: getImageData is unpremultiplied).
-// Text (font, textAlign, textBaseline, fillText, strokeText, measureText) is canvas2d-text.js.
-// Paths, gradients and rotation are not implemented; calling them throws a clear error.
+// Text (font, textAlign, textBaseline, fillText, strokeText, measureText) is canvas2d-text.js,
+// rectangle paths (beginPath, rect, fill, stroke, strokeRect) canvas2d-path.js. Lines, arcs,
+// gradients and rotation are not implemented; calling them throws a clear error.
 
 const { parseColor } = require('./css-color.js');
 const { installText, textState } = require('./canvas2d-text.js');
+const { installPaths } = require('./canvas2d-path.js');
 
 // The pixel hook shared with the WebGL bridge: source[PIXELS]() → {width, height, data} with
 // data an RGBA Uint8Array/Uint8ClampedArray, top-down rows, straight alpha.
@@ -62,6 +64,7 @@ class CanvasRenderingContext2D {
     this._pixels = new Uint8ClampedArray(this._width * this._height * 4);
     this._state = defaultState();
     this._stack = [];
+    this._path = [];
   }
 
   _sync() {
@@ -252,9 +255,10 @@ class CanvasRenderingContext2D {
 
 installText(CanvasRenderingContext2D);
 
-for (const name of ['beginPath', 'closePath', 'moveTo', 'lineTo', 'arc', 'rect', 'fill', 'stroke',
-  'createLinearGradient', 'createRadialGradient',
-  'createPattern', 'rotate', 'transform', 'clip', 'strokeRect']) {
+installPaths(CanvasRenderingContext2D);
+
+for (const name of ['moveTo', 'lineTo', 'arc', 'createLinearGradient', 'createRadialGradient',
+  'createPattern', 'rotate', 'transform', 'clip']) {
   CanvasRenderingContext2D.prototype[name] = function unsupported() {
     throw new Error(`canvas2d shim: ${name}() is not implemented`);
   };
