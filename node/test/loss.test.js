@@ -127,3 +127,12 @@ test('loss reported by pywebgl itself (WEBGL_lose_context) reaches JavaScript', 
   assert.equal(gl.getError(), gl.INVALID_OPERATION)
   assert.equal(gl.isTexture(whileLost), false)
 })
+
+test('a watchdog loss the page prevents is restored in a later task', { timeout: 60000 }, () => {
+  const script = require('node:path').join(__dirname, 'fixtures', 'watchdog-restore.js')
+  const done = require('node:child_process').spawnSync(process.execPath, [script], {
+    encoding: 'utf8', env: { ...process.env, PYWEBGL_DRAW_TIMEOUT: '0.001' }, timeout: 60000
+  })
+  const line = done.stdout.trim().split('\n').pop()
+  assert.deepEqual(JSON.parse(line), { lostAtOnce: true, events: ['lost', 'restored'], lost: false, error: 0 }, done.stderr)
+})
