@@ -40,7 +40,7 @@ OP_TRANSFER = -13  # read the canvas, then clear it (OffscreenCanvas transferToI
 OP_LOSS_PREVENTED = -14  # a page's webglcontextlost listener called preventDefault()
 OP_ARITY = {
     OP_SELECT: 1, OP_CREATE: 4, OP_RESIZE: 2, OP_DESTROY: 0,
-    OP_EXT_CALL: 3, OP_DECODE_IMAGE: 1, OP_READ_CANVAS: 0, OP_RELEASE: 1,
+    OP_EXT_CALL: 3, OP_DECODE_IMAGE: 3, OP_READ_CANVAS: 0, OP_RELEASE: 1,
     OP_TASK_BOUNDARY: 0, OP_PRESENT: 0, OP_RASTERIZE_TEXT: 1, OP_TRANSFER: 0,
     OP_LOSS_PREVENTED: 0,
 }  # fmt: skip
@@ -211,7 +211,9 @@ class Session:
         if code == OP_DECODE_IMAGE:
             from pywebgl.bridge.images import decode_image
 
-            return decode_image(bytes(blobs[args[0]][1]))
+            # [blob, width, height]: an SVG rasterized at that size, 0 x 0 = its natural size
+            width, height = int(args[1]) or None, int(args[2]) or None
+            return decode_image(bytes(blobs[args[0]][1]), width, height)
         if code == OP_READ_CANVAS:
             canvas = self.canvases.get(ctx_id)
             if canvas is None:
