@@ -99,7 +99,8 @@ test('the bridge dying in the middle of a value call returns the lost default', 
 test('loss reported by pywebgl itself (WEBGL_lose_context) reaches JavaScript', { timeout: 60000 }, async (t) => {
   const canvas = new EventTarget()
   let fired = 0
-  canvas.addEventListener('webglcontextlost', () => fired++)
+  // a listener's preventDefault() is what makes the context restorable (WebGL 1.0 5.15.3)
+  canvas.addEventListener('webglcontextlost', (e) => { fired++; e.preventDefault() })
   const gl = createContext(2, 2, {}, { canvas })
   const ext = gl.getExtension('WEBGL_lose_context')
   if (!ext) {
@@ -115,12 +116,23 @@ test('loss reported by pywebgl itself (WEBGL_lose_context) reaches JavaScript', 
   let restored = 0
   canvas.addEventListener('webglcontextrestored', () => restored++)
   const whileLost = gl.createTexture()
+  const restoredEvent = new Promise(resolve => canvas.addEventListener('webglcontextrestored', resolve))
   ext.restoreContext() // reaches Python although the context is lost
+  assert.equal(gl.isContextLost(), true, 'the restore runs in a later task')
+  await restoredEvent
   assert.equal(gl.isContextLost(), false)
+  assert.equal(restored, 1)
   // an object made while lost belongs to no context Python knows: another context's object
   gl.bindTexture(gl.TEXTURE_2D, whileLost)
   assert.equal(gl.getError(), gl.INVALID_OPERATION)
   assert.equal(gl.isTexture(whileLost), false)
-  await new Promise(resolve => setImmediate(resolve))
-  assert.equal(restored, 1)
+})
+
+test('a watchdog loss the page prevents is restored in a later task', { timeout: 60000 }, () => {
+  const script = require('node:path').join(__dirname, 'fixtures', 'watchdog-restore.js')
+  const done = require('node:child_process').spawnSync(process.execPath, [script], {
+    encoding: 'utf8', env: { ...process.env, PYWEBGL_DRAW_TIMEOUT: '0.001' }, timeout: 60000
+  })
+  const line = done.stdout.trim().split('\n').pop()
+  assert.deepEqual(JSON.parse(line), { lostAtOnce: true, events: ['lost', 'restored'], lost: false, error: 0 }, done.stderr)
 })

@@ -1,5 +1,5 @@
 """Utility work the Node side asks Python for: decoding image files with Pillow (SVG with
-``svg.py``)."""
+``svg.py``) and drawing a 2D canvas's text (``pywebgl.pages.text``)."""
 
 from __future__ import annotations
 
@@ -31,3 +31,17 @@ def decode_image(data: bytes, width: int | None = None,
         return {"error": f"cannot decode image: {exc}"}
     rgba = np.ascontiguousarray(np.asarray(image, dtype=np.uint8))
     return Pixels(rgba, {"w": int(rgba.shape[1]), "h": int(rgba.shape[0])})
+
+
+def rasterize_text(request: str) -> Pixels | dict[str, str]:
+    """A 2D canvas's text (``pywebgl.pages.text``): the coverage mask as raw bytes with its
+    size, offset and TextMetrics; ``{"error": message}`` for a malformed request."""
+    import json
+
+    from pywebgl.pages.text import rasterize_request
+
+    try:
+        raster = rasterize_request(json.loads(request))
+    except ValueError as exc:  # json.JSONDecodeError is a ValueError
+        return {"error": f"cannot draw text: {exc}"}
+    return Pixels(raster.mask, raster.header())
