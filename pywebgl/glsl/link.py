@@ -46,6 +46,7 @@ import numpy as np
 
 from pywebgl import limits
 
+from .backend import choose as choose_backend
 from .diagnostics import link_log
 from .interface import (
     BASIC_TYPES,
@@ -531,6 +532,7 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
             if s.storage == "uniform" and s.used and s.name not in seen:
                 seen.add(s.name)
                 uslots += uniform_slots(s.name, s.type)
-    exe = ProgramExecutable(vu, fu, placed, slots,
-                            {s.name: s.type for s, _ in vu.globals}, fs_types)
+    exe = choose_backend(ProgramExecutable(vu, fu, placed, slots,
+                                           {s.name: s.type for s, _ in vu.globals}, fs_types),
+                         vu, fu)
     return LinkResult(True, "", attributes, uslots, exe)

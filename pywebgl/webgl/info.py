@@ -71,6 +71,9 @@ def report() -> str:
     lines = [f"{name}: {gl.getParameter(getattr(E, name))}" for name in _STRINGS]
     lines.append(f"renderer backend: {type(gl.renderer).__name__}")
     lines.append(f"rasterizer path: {rasterizer_path()}")
+    from pywebgl.glsl.backend import describe as shader_backend
+
+    lines.append(f"shader back end: {shader_backend()}")
     lines.append("limits:")
     width = max(len(n) for n in _LIMITS)
     lines.extend(f"  {n:<{width}}  {_fmt(gl.getParameter(getattr(E, n)))}" for n in _LIMITS)
