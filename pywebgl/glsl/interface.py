@@ -222,6 +222,8 @@ class Executable(Protocol):
     # (WEBGL_draw_buffers; default 1) and whether it writes gl_FragDepthEXT (default False)
     # frag_outputs: int
     # writes_frag_depth: bool
+    # and which back end runs each stage (``glsl/backend.py``): backend: dict[str, str]
+    # ({"vertex": "numpy", "fragment": "compiled"}), backend_reason: str
 
     def run_vertex(
         self,
