@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from . import watchdog
 from .codegen_numpy import _sload, _uload
 from .interface import FragmentOutput
 
@@ -121,12 +122,22 @@ def _lanes(v: Any, m: int, width: int) -> np.ndarray:
     return lanes(v, m, width)
 
 
+_NONE2 = np.zeros((1, 1), np.float32)  # stands in for a lane input the program never reads
+
+
+def _plain(a: np.ndarray, dtype: type, ndim: int) -> bool:
+    """C-contiguous with the kernels' dtype and rank (usable without a copy)."""
+    return (isinstance(a, np.ndarray) and a.dtype == dtype and a.ndim == ndim
+            and a.flags.c_contiguous)
+
+
 class CompiledFragment:
     """A fragment shader as generated scalar kernels (``codegen_numba``)."""
 
     def __init__(self, program: Any) -> None:
         self.program = program
         self.module = None
+        self.compiled = False  # its kernels have run once (Numba compiled them)
 
     def run(self, m: int, varyings: np.ndarray, frag_coord: np.ndarray,
             front_facing: np.ndarray, point_coord: np.ndarray | None,
@@ -136,14 +147,29 @@ class CompiledFragment:
         if self.module is None:
             self.module = _load(self.program.source)
         p = self.program
-        vy = np.ascontiguousarray(varyings, dtype=np.float32)
-        if vy.ndim != 2:
-            vy = vy.reshape(m, -1)
-        fc = np.ascontiguousarray(np.broadcast_to(frag_coord, (m, 4)), dtype=np.float32)
-        ff = np.ascontiguousarray(np.broadcast_to(front_facing, (m,)), dtype=np.bool_)
-        pc = np.zeros((m, 2), np.float32) if point_coord is None else \
-            np.ascontiguousarray(np.broadcast_to(point_coord, (m, 2)), dtype=np.float32)
+        need = p.inputs
+        vy = fc = ff = pc = _NONE2
+        if "VY" in need:
+            vy = varyings if _plain(varyings, np.float32, 2) else \
+                np.ascontiguousarray(varyings, dtype=np.float32).reshape(m, -1)
+        if "FC" in need:
+            fc = frag_coord if _plain(frag_coord, np.float32, 2) else \
+                np.ascontiguousarray(np.broadcast_to(frag_coord, (m, 4)), dtype=np.float32)
+        if "FF" in need:
+            ff = front_facing if _plain(front_facing, np.bool_, 1) else \
+                np.ascontiguousarray(np.broadcast_to(front_facing, (m,)), dtype=np.bool_)
+        if "PC" in need:
+            pc = np.zeros((m, 2), np.float32) if point_coord is None else \
+                np.ascontiguousarray(np.broadcast_to(point_coord, (m, 2)), dtype=np.float32)
         with np.errstate(all="ignore"):
+            if not self.compiled:
+                # compile (or load from Numba's cache) on one lane, outside the draw's time
+                # budget: compiling is not shading
+                with watchdog.uncharged():
+                    self.module.run(1, vy[:1], fc[:1], ff[:1], pc[:1], uniforms, samplers,
+                                    False, p.kf, p.ki, p.loop_tables, runtime, _lanes, _uflat,
+                                    _sload)  # fmt: skip
+                self.compiled = True
             return self.module.run(m, vy, fc, ff, pc, uniforms, samplers, bool(quads), p.kf,
                                    p.ki, p.loop_tables, runtime, _lanes, _uflat, _sload)
 

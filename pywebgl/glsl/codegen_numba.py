@@ -74,6 +74,7 @@ class ScalarProgram:
     kf: np.ndarray  # float32 constants (exact bits)
     ki: np.ndarray  # int32 constants
     loop_tables: dict[str, np.ndarray]
+    inputs: frozenset[str] = frozenset()  # of VY, FC, FF, PC: the lane inputs it reads
 
 
 def _type_kind(t: Type) -> str:
@@ -871,7 +872,9 @@ def generate(unit: Any) -> ScalarProgram:
         g.emit(f"OUT[i, {c}] = v_gl_FragColor_{c}")
     g.emit("KEPT[i] = v_kept")
     kf, ki = constants(g)
-    return ScalarProgram(_module(g), len(g.segs), g.nsplit, kf, ki, g.loop_tables)
+    text = "\n".join(line for seg in g.segs for line in seg.lines + seg.tail)
+    inputs = frozenset(x for x in ("VY", "FC", "FF", "PC") if re.search(rf"\b{x}\[", text))
+    return ScalarProgram(_module(g), len(g.segs), g.nsplit, kf, ki, g.loop_tables, inputs)
 
 
 _NAME = re.compile(r"\b(v_\w+|kf_\d+|ki_\d+|U\d+_\d+|U\d+|LT\d+|A\d+_\d+|R\d+|VY|FC|FF|PC|OUT|"

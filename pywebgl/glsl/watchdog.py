@@ -128,3 +128,23 @@ def check() -> None:
     if d is not None and monotonic() > d:
         ledger = _local.ledger
         raise ShaderTimeout(ledger.allowance, ledger.owner)
+
+
+class uncharged:  # noqa: N801 - used as a function: ``with watchdog.uncharged():``
+    """Inside a ``shading()`` block: time spent in this block is not charged to the draw's
+    budget and the deadline moves back by as much (a shader back end compiling its kernels
+    on first use, like the pipeline's Numba kernels, is not shader execution)."""
+
+    __slots__ = ("_deadline", "_start")
+
+    def __enter__(self) -> None:
+        self._start = monotonic()
+        self._deadline = getattr(_local, "deadline", None)
+        _local.deadline = None
+
+    def __exit__(self, *exc: object) -> None:
+        elapsed = monotonic() - self._start
+        ledger = getattr(_local, "ledger", None)
+        if ledger is not None and self._deadline is not None:
+            ledger.spent -= elapsed  # the enclosing shading() charges the whole block
+        _local.deadline = None if self._deadline is None else self._deadline + elapsed

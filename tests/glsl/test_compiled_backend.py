@@ -270,8 +270,8 @@ def test_backend_selection(monkeypatch) -> None:
 # -- textures: the lookups run through the same runtime functions ------------------------
 
 
-def _draw_textured(fs_body: str, tex: dict) -> np.ndarray:
-    w = h = 24
+def _draw_textured(fs_body: str, tex: dict, size: int = 24) -> np.ndarray:
+    w = h = size
     gl = Canvas(w, h).getContext("webgl", {"antialias": False, "preserveDrawingBuffer": True})
     vs = ("attribute vec2 p; varying vec2 uv; void main() { gl_Position = vec4(p, 0.0, 1.0); "
           "uv = p * 1.7 + vec2(0.3, -0.2); }")
@@ -437,3 +437,16 @@ def test_conformance_render_programs_match_numpy(monkeypatch) -> None:
             differ.append(c.name)
     assert not differ, differ
     assert runs[0] > len(cases) // 3
+
+
+def test_compiling_a_kernel_is_not_charged_to_the_draw_budget(tmp_path, monkeypatch) -> None:
+    """A cold compile takes seconds; the draw's shading budget must not see it.  The budget
+    (0.5 s) is ~20x what shading the 200x200 quad takes here, and below a cold compile."""
+    monkeypatch.setenv("PYWEBGL_KERNEL_CACHE", str(tmp_path))
+    monkeypatch.setenv("PYWEBGL_DRAW_TIMEOUT", "0.5")
+    px = _draw_textured("void main() { vec4 c = texture2D(s, uv); float k = 0.0;\n"
+                        " for (int i = 0; i < 7; i++) { k += float(i) * 0.01; }\n"
+                        " gl_FragColor = vec4(c.rgb * 0.5 + vec3(sin(k)), 1.0); }",
+                        TEXTURES["linear-clamp"], size=200)  # several shading chunks
+    assert px[..., 3].max() == 255  # drawn, not a lost context's transparent black
+    assert list(tmp_path.glob("glsl_fs_*.py"))
