@@ -22,11 +22,13 @@ backend.py``).  Layout of the generated module (written to a real file, ``backen
   one that may discard or return is guarded by ``v_alive``.  Appendix A loops run natively
   over their index table (computed here, at most ``MAX_LOOP_TRIPS`` iterations).
 
-What is not covered makes ``generate`` raise ``Decline`` with a reason, and the program's
-fragment stage stays on NumPy: user functions, arrays other than uniform arrays, structs,
-matrix products (NumPy's matmul is BLAS, whose rounding cannot be reproduced), gl_FragData,
-gl_FragDepthEXT, gl_DepthRange, sampler arrays with dynamic indices, split points inside
-loops or in expressions with side effects, loops longer than ``MAX_LOOP_TRIPS``.
+Arrays and structs are flattened into their components (elements, then fields in order);
+dynamic indices (Appendix A: loop indices) select among them.  What is not covered makes
+``generate`` raise ``Decline`` with a reason, and the program's fragment stage stays on
+NumPy: matrix products (NumPy's matmul is BLAS, whose rounding cannot be reproduced),
+4-component reductions (``scalar_builtins``), gl_FragData, gl_FragDepthEXT, gl_DepthRange,
+samplers inside structs or indexed dynamically, split points inside loops, functions, nested
+control flow or expressions with side effects, loops longer than ``MAX_LOOP_TRIPS``.
 """
 
 from __future__ import annotations
@@ -78,14 +80,51 @@ class ScalarProgram:
 
 
 def _type_kind(t: Type) -> str:
-    kind = _KINDS.get(t.kind) if t.struct is None else None
+    """The scalar kind of a basic type's components ('f', 'i', 'b')."""
+    kind = _KINDS.get(t.kind) if t.struct is None and t.array is None else None
     if kind is None:
-        raise Decline("structs")
+        raise Decline("structs and arrays in this position")
     return kind
 
 
+def comp_kinds(t: Type) -> list[str]:
+    """The kinds of a value's scalar components in layout order: array elements, struct
+    fields in declaration order, matrix columns (``codegen_numpy``'s flattening)."""
+    if t.array is not None:
+        return comp_kinds(t.element()) * t.array
+    if t.struct is not None:
+        out: list[str] = []
+        for _, ft in t.struct.fields:
+            out += comp_kinds(ft)
+        return out
+    kind = _KINDS.get(t.kind)
+    if kind is None:
+        raise Decline("samplers in structs or arrays")
+    return [kind] * (t.size * t.size if t.is_matrix else t.size)
+
+
 def _width(t: Type) -> int:
-    return t.size * t.size if t.is_matrix else t.size
+    return len(comp_kinds(t))
+
+
+def field_span(t: Type, name: str) -> tuple[int, int, Type]:
+    """(first component, width, type) of struct field ``name``."""
+    off = 0
+    for f, ft in t.struct.fields:
+        w = _width(ft)
+        if f == name:
+            return off, w, ft
+        off += w
+    raise Decline(f"field {name}")  # pragma: no cover - the checker resolves fields
+
+
+def element_shape(t: Type) -> tuple[int, int]:
+    """(elements, components per element) of what ``t[i]`` indexes."""
+    if t.array is not None:
+        return t.array, _width(t.element())
+    if t.is_matrix:
+        return t.size, t.size
+    return t.size, 1
 
 
 class Gen:
@@ -136,18 +175,29 @@ class Gen:
         return f"ki_{k}"
 
     def const_comps(self, value: Any, t: Type) -> list[str]:
+        if isinstance(value, dict):  # a struct (or array of structs: fields carry the axis)
+            if t.array is not None:
+                return [c for k in range(t.array) for c in self.const_comps(
+                    {f: np.asarray(v)[:, k] for f, v in value.items()}, t.element())]
+            return [c for f, ft in t.struct.fields for c in self.const_comps(value[f], ft)]
         flat = np.asarray(value).reshape(-1)
-        kind = _type_kind(t)
-        if kind == "f":
-            return [self.cf(x) for x in flat]
-        if kind == "i":
-            return [self.ci(x) for x in flat]
-        return ["True" if bool(x) else "False" for x in flat]
+        kinds = comp_kinds(t)
+        if len(flat) != len(kinds):
+            raise Decline("this constant")
+        out = []
+        for x, kind in zip(flat, kinds, strict=True):
+            if kind == "f":
+                out.append(self.cf(x))
+            elif kind == "i":
+                out.append(self.ci(x))
+            else:
+                out.append("True" if bool(x) else "False")
+        return out
 
     def var(self, uid: str, t: Type) -> list[str]:
-        kind = _type_kind(t)
-        names = [f"v_{uid}_{c}" for c in range(_width(t))]
-        for n in names:
+        kinds = comp_kinds(t)
+        names = [f"v_{uid}_{c}" for c in range(len(kinds))]
+        for n, kind in zip(names, kinds, strict=True):
             self.kinds[n] = kind
         return names
 
@@ -275,8 +325,8 @@ class Gen:
 
     # -- expressions ------------------------------------------------------------------------
     def ex(self, e: ast.Expr) -> list[str]:
-        if e.type is None or e.type.is_struct or (e.type.is_array and not e.type.is_sampler):
-            raise Decline("structs and arrays")
+        if e.type is None:
+            raise Decline("an untyped expression")
         if e.const is not None:
             return self.const_comps(e.const, e.type)
         fn = getattr(self, "ex_" + type(e).__name__, None)
@@ -291,17 +341,30 @@ class Gen:
         if sym.builtin:
             return self.builtin_var(sym.name, t)
         if st == "uniform":
-            arg = self.uniform_arg(sym)
-            return [f"{arg}_{c}" for c in range(_width(t))]
+            return self.uniform_comps(sym.name, t)
         if st == "varying":
             off = self.varying_offset(sym.name)
             return [self.tmp(f"VY[i, {off + c}]") for c in range(_width(t))]
         return self.var(sym.uid, t)
 
-    def uniform_arg(self, sym: Any) -> str:
-        if sym.uid not in self.uniforms:
-            self.uniforms[sym.uid] = (f"U{len(self.uniforms)}", sym)
-        return self.uniforms[sym.uid][0]
+    def uniform_arg(self, key: str, t: Type) -> str:
+        """The driver argument holding uniform leaf ``key`` (a basic type or an array of
+        one) flattened, as ``codegen_numpy.uniform_loader`` reads it."""
+        if key not in self.uniforms:
+            self.uniforms[key] = (f"U{len(self.uniforms)}", t)
+        return self.uniforms[key][0]
+
+    def uniform_comps(self, key: str, t: Type) -> list[str]:
+        if t.struct is not None:
+            if t.array is not None:
+                return [c for k in range(t.array)
+                        for c in self.uniform_comps(f"{key}[{k}]", t.element())]
+            return [c for f, ft in t.struct.fields
+                    for c in self.uniform_comps(f"{key}.{f}", ft)]
+        if t.is_sampler:
+            raise Decline("samplers in structs")
+        arg = self.uniform_arg(key, t)
+        return [f"{arg}_{c}" for c in range(_width(t))]
 
     def varying_offset(self, name: str) -> int:
         off = 0
@@ -409,9 +472,7 @@ class Gen:
 
     def ex_Ternary(self, e: ast.Ternary) -> list[str]:
         c = self.ex(e.cond)[0]
-        n = _width(e.type)
-        kind = _type_kind(e.type)
-        rs = [self.tmp(_ZERO[kind]) for _ in range(n)]
+        rs = [self.tmp(_ZERO[kind]) for kind in comp_kinds(e.type)]
         self.emit(f"if {c}:")
         self.ind += 1
         for r, v in zip(rs, self.ex(e.then), strict=True):
@@ -430,36 +491,25 @@ class Gen:
 
     def ex_Index(self, e: ast.Index) -> list[str]:
         bt = e.base.type
-        if bt.is_array:
-            if not (isinstance(e.base, ast.Ident) and e.base.sym.storage == "uniform"):
-                raise Decline("arrays other than uniform arrays")
-            arg = self.uniform_arg(e.base.sym)
-            w = _width(bt.element())
-            if e.index.const is not None:
-                k = min(max(int(np.asarray(e.index.const).reshape(-1)[0]), 0), bt.array - 1)
-                return [f"{arg}_{k * w + c}" for c in range(w)]
-            ix = self.ex(e.index)[0]
-            k = self.tmp(f"min(max({ix}, 0), {bt.array - 1}) * {w}")
-            return [self.tmp(f"{arg}[{k} + {c}]") for c in range(w)]
-        base = self.ex(e.base)
-        rows = bt.size if bt.is_matrix else 1
-        n = bt.size
+        n, w = element_shape(bt)
         if e.index.const is not None:
             k = min(max(int(np.asarray(e.index.const).reshape(-1)[0]), 0), n - 1)
-            return base[k * rows:(k + 1) * rows]
+            return self.ex(e.base)[k * w:(k + 1) * w]
+        if bt.array is not None and bt.struct is None and isinstance(e.base, ast.Ident) \
+                and e.base.sym.storage == "uniform":  # a flat uniform array: read in place
+            arg = self.uniform_arg(e.base.sym.name, bt)
+            ix = self.ex(e.index)[0]
+            k = self.tmp(f"min(max({ix}, 0), {n - 1}) * {w}")
+            return [self.tmp(f"{arg}[{k} + {c}]") for c in range(w)]
+        base = self.ex(e.base)
         ix = self.ex(e.index)[0]
-        out = []
-        for r in range(rows):
-            expr = base[(n - 1) * rows + r]
-            for k in range(n - 2, -1, -1):
-                expr = f"({base[k * rows + r]} if {ix} <= {k} else {expr})"
-            out.append(self.tmp(expr))
-        return out
+        return [self.tmp(_chain(ix, [base[k * w + r] for k in range(n)])) for r in range(w)]
 
     def ex_Field(self, e: ast.Field) -> list[str]:
-        if e.swizzle is None:
-            raise Decline("structs")
         base = self.ex(e.base)
+        if e.swizzle is None:
+            off, w, _ = field_span(e.base.type, e.name)
+            return base[off:off + w]
         return [base[c] for c in e.swizzle]
 
     def ex_Call(self, e: ast.Call) -> list[str]:
@@ -489,7 +539,7 @@ class Gen:
     def ctor(self, e: ast.Call) -> list[str]:
         t: Type = e.type
         if t.is_struct:
-            raise Decline("structs")
+            return [c for a in e.args for c in self.ex(a)]
         dst = _type_kind(t)
         parts: list[list[str]] = []
         for a in e.args:
@@ -530,8 +580,7 @@ class Gen:
                 outs.append((names, a))
         lvs = [(names, self.lvalue(a)) for names, a in outs]
         k = self.ntmp = self.ntmp + 1
-        ret = [] if f.ret.is_void else [self.tmp(_ZERO[_type_kind(f.ret)])
-                                        for _ in range(_width(f.ret))]
+        ret = [] if f.ret.is_void else [self.tmp(_ZERO[kind]) for kind in comp_kinds(f.ret)]
         fret = self.flag(f"v_fr{k}")
         self.emit(f"{fret} = False")
         self.emit(f"for _f{k} in range(1):")
@@ -549,56 +598,59 @@ class Gen:
 
     # -- l-values ---------------------------------------------------------------------------
     def lvalue(self, e: ast.Expr) -> tuple[list[str], Any]:
-        """(the root variable's components, the written component indices) or, for a
-        dynamic index, (components, (index temp, column length, components in the column,
-        columns))."""
-        sel: list[int] | None = None
-        while isinstance(e, ast.Field) and e.swizzle is not None:
-            sel = [list(e.swizzle)[k] for k in sel] if sel is not None else list(e.swizzle)
+        """(the root variable's components, the written component indices) or, below a
+        dynamic index, (components, (index temp, [indices for each index value]))."""
+        steps: list[ast.Expr] = []
+        while not isinstance(e, ast.Ident):
+            if not isinstance(e, (ast.Field, ast.Index)):
+                raise Decline("this l-value")
+            steps.append(e)
             e = e.base
-        if isinstance(e, ast.Index):
-            bt = e.base.type
-            if bt.is_array or not isinstance(e.base, ast.Ident):
-                raise Decline("arrays other than uniform arrays")
-            base = self.ex_Ident(e.base)
-            rows = bt.size if bt.is_matrix else 1
-            sub = sel if sel is not None else list(range(rows))
-            if e.index.const is None:
-                ix = self.tmp(f"min(max({self.ex(e.index)[0]}, 0), {bt.size - 1})")
-                return base, (ix, rows, sub, bt.size)
-            k = min(max(int(np.asarray(e.index.const).reshape(-1)[0]), 0), bt.size - 1)
-            return base, [k * rows + j for j in sub]
-        if not isinstance(e, ast.Ident):
-            raise Decline("this l-value")
-        if e.sym.storage in ("uniform", "varying", "attribute") or (
-                e.sym.builtin and e.sym.name != "gl_FragColor"):
-            raise Decline("this l-value")
+        sym = e.sym
+        if sym.storage in ("uniform", "varying", "attribute") or (
+                sym.builtin and sym.name != "gl_FragColor"):
+            raise Decline("this l-value")  # pragma: no cover - the checker rejects these
         base = self.ex_Ident(e)
-        return base, sel if sel is not None else list(range(len(base)))
+        choices = [list(range(len(base)))]  # one list, or one per value of the index
+        ix = None
+        for step in reversed(steps):
+            bt = step.base.type
+            if isinstance(step, ast.Field) and step.swizzle is not None:
+                choices = [[c[j] for j in step.swizzle] for c in choices]
+            elif isinstance(step, ast.Field):
+                off, w, _ = field_span(bt, step.name)
+                choices = [c[off:off + w] for c in choices]
+            else:
+                n, w = element_shape(bt)
+                if step.index.const is not None:
+                    k = min(max(int(np.asarray(step.index.const).reshape(-1)[0]), 0), n - 1)
+                    choices = [c[k * w:(k + 1) * w] for c in choices]
+                elif ix is not None:
+                    raise Decline("two dynamic indices in one l-value")
+                else:
+                    ix = self.tmp(f"min(max({self.ex(step.index)[0]}, 0), {n - 1})")
+                    choices = [choices[0][k * w:(k + 1) * w] for k in range(n)]
+        if ix is None:
+            return base, choices[0]
+        return base, (ix, choices)
 
     def lread(self, lv: tuple[list[str], Any]) -> list[str]:
         base, sel = lv
         if isinstance(sel, tuple):
-            ix, rows, sub, n = sel
-            out = []
-            for j in sub:
-                expr = base[(n - 1) * rows + j]
-                for k in range(n - 2, -1, -1):
-                    expr = f"({base[k * rows + j]} if {ix} <= {k} else {expr})"
-                out.append(expr)
-            return out
+            ix, choices = sel
+            return [_chain(ix, [base[c[j]] for c in choices]) for j in range(len(choices[0]))]
         return [base[c] for c in sel]
 
     def store(self, lv: tuple[list[str], Any], val: list[str]) -> None:
         base, sel = lv
         if isinstance(sel, tuple):
-            ix, rows, sub, n = sel
-            if len(val) == 1 and len(sub) > 1:
-                val = val * len(sub)
-            for k in range(n):
+            ix, choices = sel
+            if len(val) == 1 and len(choices[0]) > 1:
+                val = val * len(choices[0])
+            for k, c in enumerate(choices):
                 self.emit(f"if {ix} == {k}:")
-                for j, v in zip(sub, val, strict=True):
-                    self.emit(f"    {base[k * rows + j]} = {v}")
+                for j, v in zip(c, val, strict=True):
+                    self.emit(f"    {base[j]} = {v}")
             return
         if len(val) == 1 and len(sel) > 1:
             val = val * len(sel)
@@ -766,6 +818,15 @@ class Gen:
             self.emit("break")
 
 
+def _chain(ix: str, options: list[str]) -> str:
+    """``options[clamp(ix)]`` as one expression (the index is already clamped, or is
+    clamped here the way ``codegen_numpy._ix`` does: below 0 -> first, past the end -> last)."""
+    expr = options[-1]
+    for k in range(len(options) - 2, -1, -1):
+        expr = f"({options[k]} if {ix} <= {k} else {expr})"
+    return expr
+
+
 def _loop_values(plan: Any) -> list | None:
     """The index sequence of an Appendix A loop (``codegen_numpy._loop``), or None past
     ``MAX_LOOP_TRIPS`` values."""
@@ -854,8 +915,6 @@ def generate(unit: Any) -> ScalarProgram:
         g.set_guard(["v_alive"])
     for sym, init in unit.globals:
         if sym.storage in ("global", "const", "local") and not sym.builtin:
-            if sym.type.is_array or sym.type.is_struct:
-                raise Decline("structs and arrays")
             if init is not None:
                 g.hoist([init])
                 vals = g.ex(init)
@@ -863,8 +922,6 @@ def generate(unit: Any) -> ScalarProgram:
                 vals = None
             for c, n in enumerate(g.var(sym.uid, sym.type)):
                 g.emit(f"{n} = {vals[c] if vals else _ZERO[g.kinds[n]]}")
-        elif sym.storage == "uniform" and sym.used and sym.type.is_struct:
-            raise Decline("struct uniforms")
     g.block(unit.main.decl.body.stmts)
     g.set_guard([])
     g.emit("OUT[i, 0] = v_gl_FragColor_0")
@@ -895,7 +952,7 @@ def _module(g: Gen) -> str:
             rows[name] = (kind, counts[kind])
             counts[kind] += 1
     state = {"f": "SF", "i": "SI", "b": "SB"}
-    uni_args = {arg: sym for arg, sym in g.uniforms.values()}
+    uni_args = {arg: (key, t) for key, (arg, t) in g.uniforms.items()}
     out = ["# generated by pywebgl/glsl/codegen_numba.py from a GLSL ES 1.00 fragment shader",
            "import numpy as np", "from numba import njit", _HELPERS]
     calls: list[str] = []
@@ -933,10 +990,9 @@ def _module(g: Gen) -> str:
         out += [_NJIT] + body + [""]
         calls += seg.allocs + [f"seg{k}({', '.join(params)})"] + seg.after
     head = ["def run(m, VY, FC, FF, PC, U, T, Q, KF, KI, LTS, _rt, _lanes, _uflat, _sload):"]
-    for arg, sym in uni_args.items():
-        t = sym.type
-        dt = {"f": "float32", "i": "int32", "b": "bool"}[_type_kind(t)]
-        head.append(f"    {arg} = _uflat(U, {sym.name!r}, {dt!r}, {_elem_shape(t)!r}, "
+    for arg, (key, t) in uni_args.items():
+        dt = {"f": "float32", "i": "int32", "b": "bool"}[comp_kinds(t)[0]]
+        head.append(f"    {arg} = _uflat(U, {key!r}, {dt!r}, {_elem_shape(t)!r}, "
                     f"{t.array!r})")
     for arg, sym in g.samplers.values():
         head.append(f"    {arg} = _sload(T, {sym.name!r}, {sym.type.array!r})")

@@ -205,6 +205,42 @@ def test_user_functions_are_expanded() -> None:
     _assert_same_fragments(exe, seeds=(1, 2, 3))
 
 
+def test_arrays_and_structs_match_numpy() -> None:
+    head = HEAD + """struct L { vec3 dir; float k; bool on; };
+    struct M { L l[2]; ivec2 n; };
+    uniform L ul; uniform L uls[2]; uniform float w[4];
+    """
+    exe = _link("""
+    L make(vec3 d, float k) { return L(d, k, k > 0.0); }
+    void main() {
+      float x[3]; vec2 y[2];
+      x[0] = a.x; x[1] = a.y; x[2] = x[0] * x[1];
+      y[0] = b.xy; y[1] = y[0].yx * 2.0;
+      M m; m.l[0] = make(a.xyz, c.x); m.l[1] = ul; m.n = ivec2(3, -1);
+      vec3 acc = vec3(0.0);
+      for (int i = 0; i < 2; i++) {
+        if (m.l[i].on) acc += m.l[i].dir * m.l[i].k;
+        acc += uls[i].dir * w[i + 1];
+        y[i].x += x[i + 1];
+        m.l[i].dir.y = float(m.n[i]);
+      }
+      L q = m.l[1];
+      bool same = q == ul;
+      gl_FragColor = vec4(acc + m.l[0].dir, float(same) + y[0].x + y[1].y + x[2]);
+    }""", head)
+    assert exe.backend["fragment"] == "compiled", exe.backend_reason
+    for m in (7, 256):
+        v = _lanes(m, 3)
+        fc = np.zeros((m, 4), F32)
+        uniforms = {"ul.dir": np.array([[0.5, -1.0, 2.0]], F32), "ul.k": np.array([1.5], F32),
+                    "ul.on": np.array([1], np.int32), "w": np.array([0.5, -1.0, 2.0, 3.0], F32),
+                    "uls[0].dir": np.array([[1.0, 2.0, 3.0]], F32),
+                    "uls[1].dir": np.array([[-1.0, 0.25, 8.0]], F32)}
+        got = exe.run_fragment(v, fc, np.ones(m, bool), None, uniforms, {}, False)
+        want = exe._np.run_fragment(v, fc, np.ones(m, bool), None, uniforms, {}, False)
+        assert np.all(_eq_mask(got.color, want.color))
+
+
 def test_split_points_under_masks_match_numpy() -> None:
     # exp2/sin inside divergent ifs, after a discard, and nested in each other
     exe = _link("""void main() {
@@ -221,9 +257,8 @@ def test_split_points_under_masks_match_numpy() -> None:
 @pytest.mark.parametrize("src, why", [
     ("uniform mat4 m; void main() { gl_FragColor = m * a; }", "matrix products"),
     ("void main() { gl_FragColor = normalize(a.xyzz); }", "built-in normalize"),
-    ("void main() { float x[2]; x[0] = a.x; gl_FragColor = vec4(x[0]); }", "arrays"),
-    ("struct S { float x; }; void main() { S s; s.x = a.x; gl_FragColor = vec4(s.x); }",
-     "structs"),
+    ("uniform sampler2D t[2]; void main() { for (int i = 0; i < 2; i++) "
+     "{ gl_FragColor += texture2D(t[i], a.xy); } }", "inside a loop"),
     ("void main() { for (int i = 0; i < 2000; i++) { gl_FragColor += vec4(a.x); } }",
      "loop of more than"),
     ("void main() { for (int i = 0; i < 2; i++) { gl_FragColor += sin(a); } }",
