@@ -5,7 +5,11 @@
 * ``compiled``: each stage the scalar generator covers runs as Numba kernels; a stage it
   declines (``codegen_numba.Decline``) stays on NumPy, so results never differ.  Without
   Numba this is ``numpy`` with a one-time warning naming the ``fast`` extra.
-* ``auto`` (the default): ``compiled`` when Numba is importable, else ``numpy`` silently.
+* ``auto`` (the default): ``compiled`` when Numba is importable, else ``numpy`` silently,
+  *tiered*: a program's fragment batches run on NumPy until it has shaded ``HOT_LANES``
+  lanes (or at once when its kernels are already in the disk cache), so a short-lived
+  program (a test, a one-frame render) never waits seconds for Numba; both tiers give the
+  same bytes.  ``compiled`` compiles before the first batch.
 * anything else: one ``RuntimeWarning`` line naming the valid values, then ``auto``.
 
 ``PYWEBGL_COMPILED=0`` (no compiled kernels at all, ``pipeline/compiled.py``) also means
@@ -30,6 +34,7 @@ from .codegen_numpy import _sload, _uload
 from .interface import FragmentOutput
 
 VALUES = ("numpy", "compiled", "auto")
+HOT_LANES = 1 << 18  # auto: fragment lanes a program shades on NumPy before it is compiled
 _STATE: dict[str, Any] = {"numba": None, "warned": set()}
 _PROGRAMS: dict[str, Any] = {}  # module source hash -> (run, program)
 
@@ -86,16 +91,20 @@ def cache_dir() -> Path:
     return Path(base) / "pywebgl" / "shaders"
 
 
+def _module_path(source: str) -> Path:
+    digest = hashlib.sha1(source.encode()).hexdigest()[:20]  # noqa: S324 - a file name
+    return cache_dir() / f"glsl_fs_{digest}.py"
+
+
 def _load(source: str) -> Any:
     """Import a generated module from a file named by its content (a stable path keeps
     Numba's on-disk cache valid across processes)."""
-    digest = hashlib.sha1(source.encode()).hexdigest()[:20]  # noqa: S324 - a file name
+    path = _module_path(source)
+    digest = path.stem.removeprefix("glsl_fs_")
     hit = _PROGRAMS.get(digest)
     if hit is not None:
         return hit
-    d = cache_dir()
-    d.mkdir(parents=True, exist_ok=True)
-    path = d / f"glsl_fs_{digest}.py"
+    path.parent.mkdir(parents=True, exist_ok=True)
     if not path.exists() or path.read_text() != source:
         tmp = path.with_suffix(f".{os.getpid()}.tmp")
         tmp.write_text(source)
@@ -138,6 +147,14 @@ class CompiledFragment:
         self.program = program
         self.module = None
         self.compiled = False  # its kernels have run once (Numba compiled them)
+        self._cached: bool | None = None
+
+    def cached(self) -> bool:
+        """Whether this program's kernels were compiled before (its module file exists in the
+        kernel cache, so Numba loads them from disk instead of compiling)."""
+        if self._cached is None:
+            self._cached = self.module is not None or _module_path(self.program.source).exists()
+        return self._cached
 
     def run(self, m: int, varyings: np.ndarray, frag_coord: np.ndarray,
             front_facing: np.ndarray, point_coord: np.ndarray | None,
@@ -178,9 +195,11 @@ class CompiledExecutable:
     """``interface.Executable`` over a NumPy ``ProgramExecutable``: the stages the scalar
     generator covers run compiled, the others on the NumPy kernels."""
 
-    def __init__(self, numpy_exe: Any, fragment: CompiledFragment | None, reason: str) -> None:
+    def __init__(self, numpy_exe: Any, fragment: CompiledFragment | None, reason: str,
+                 tiered: bool = False) -> None:
         self._np = numpy_exe
         self._fs = fragment
+        self._warmup = HOT_LANES if tiered and fragment is not None else 0
         self.backend = {"vertex": "numpy", "fragment": "compiled" if fragment else "numpy"}
         self.backend_reason = reason
 
@@ -194,7 +213,11 @@ class CompiledExecutable:
                      front_facing: np.ndarray, point_coord: np.ndarray | None,
                      uniforms: dict, samplers: dict, quads: bool) -> FragmentOutput:
         m = int(frag_coord.shape[0]) if frag_coord is not None else int(varyings.shape[0])
-        if self._fs is None or m <= 0:
+        if self._warmup > 0 and m > 0 and not self._fs.cached():
+            self._warmup -= m  # auto: not hot yet (module docstring)
+        else:
+            self._warmup = 0
+        if self._fs is None or m <= 0 or self._warmup > 0:
             return self._np.run_fragment(varyings, frag_coord, front_facing, point_coord,
                                          uniforms, samplers, quads)
         color, kept = self._fs.run(m, varyings, frag_coord, front_facing, point_coord,
@@ -205,6 +228,7 @@ class CompiledExecutable:
 def choose(numpy_exe: Any, vs_unit: Any, fs_unit: Any) -> Any:
     """The executable of a linked program for the active back end (module docstring)."""
     kind, why = active()
+    tiered = requested() == "auto"
     if kind == "numpy":
         numpy_exe.backend = {"vertex": "numpy", "fragment": "numpy"}
         numpy_exe.backend_reason = why
@@ -219,15 +243,19 @@ def choose(numpy_exe: Any, vs_unit: Any, fs_unit: Any) -> Any:
     except Exception as e:  # noqa: BLE001 - a generator bug must not break linking
         return CompiledExecutable(numpy_exe, None, "fragment shader on NumPy: the scalar "
                                   f"generator failed ({type(e).__name__}: {e})"[:300])
+    tier = f", after {HOT_LANES} lanes on NumPy unless cached" if tiered else ""
     return CompiledExecutable(numpy_exe, CompiledFragment(program),
                               f"fragment shader compiled ({program.segments} segments, "
-                              f"{program.splits} NumPy calls); vertex shader on NumPy")
+                              f"{program.splits} NumPy calls{tier}); vertex shader on NumPy",
+                              tiered)
 
 
 def describe() -> str:
     """One line for ``pywebgl info``: the shader back end programs get, and why."""
     kind, why = active()
     if kind == "compiled":
-        return (f"compiled where covered ({why}; fragment shaders the scalar generator "
+        tier = (f"; a program is compiled once it has shaded {HOT_LANES} fragments, or at once "
+                "when cached" if requested() == "auto" else "")
+        return (f"compiled where covered ({why}{tier}; fragment shaders the scalar generator "
                 "declines, and vertex shaders, run on NumPy); PYWEBGL_BACKEND=numpy for NumPy")
     return f"NumPy ({why})"

@@ -286,6 +286,24 @@ def test_generated_code_has_a_real_file_and_glsl_lines(tmp_path, monkeypatch) ->
     assert "# glsl:6" in text and "# glsl:7" in text and "def run(" in text
 
 
+def test_auto_compiles_a_program_once_it_is_hot(tmp_path, monkeypatch) -> None:
+    monkeypatch.setenv("PYWEBGL_KERNEL_CACHE", str(tmp_path))
+    monkeypatch.setenv("PYWEBGL_BACKEND", "auto")
+    monkeypatch.setattr(backend, "HOT_LANES", 600)
+    runs = _spy_compiled(monkeypatch)
+    exe = _link("void main() { gl_FragColor = a * 0.5 + exp2(b); }")
+    assert exe.backend["fragment"] == "compiled" and "after 600 lanes" in exe.backend_reason
+    for k in range(5):  # 256 lanes each: NumPy while fewer than 600 lanes were shaded
+        got, want = _run_both(exe, _lanes(256, k))
+        assert _same(got.color, want.color)
+        assert runs[0] == max(0, k - 1)
+    # a new program with the same source finds its kernels cached: compiled at once
+    runs[0] = 0
+    exe2 = _link("void main() { gl_FragColor = a * 0.5 + exp2(b); }")
+    _run_both(exe2, _lanes(8, 1))
+    assert runs[0] == 1
+
+
 def test_backend_selection(monkeypatch) -> None:
     monkeypatch.setenv("PYWEBGL_BACKEND", "numpy")
     assert backend.active()[0] == "numpy"
