@@ -41,6 +41,7 @@ import numpy as np
 
 from . import ast, scalar_builtins
 from .codegen_numpy import JUMPS, has_side_effects, jumps_in
+from .lane_shape import LaneShapes
 from .types import Type
 
 F32 = np.float32
@@ -147,6 +148,7 @@ class Gen:
         self.jumpy = bool(unit.may_discard) or self._returns(unit.main.decl.body)
         self.chunk_open = False
         self.funcs: list[tuple[str, list[str]]] = []  # (return flag, result names) expanded
+        self.shapes = LaneShapes(unit)
         self.open_chunk()
 
     # -- emission ---------------------------------------------------------------------------
@@ -279,6 +281,14 @@ class Gen:
         start = len(seg.lines)
         names: list[str] = []
         driver: list[str] = []
+        # the NumPy kernel treats a lane-1 coordinate / derivative argument specially
+        # (lane_shape.py): pass one lane where it had one, decline where it cannot be known
+        quad_arg = next((a for a in e.args if not a.type.is_sampler), None) \
+            if (sig.needs_quads or rt in ("dfdx", "dfdy", "fwidth")) else None
+        lane = self.shapes.shape(quad_arg) if quad_arg is not None else "varying"
+        if lane is None:
+            raise Decline(f"{sig.name} of a value whose lane shape in the NumPy kernel "
+                          "depends on the control flow")
         for j, a in enumerate(e.args):
             if a.type.is_sampler:
                 names.append(self.sampler_ref(a))
@@ -290,7 +300,8 @@ class Gen:
             driver.append(f"{an} = np.empty({shape}, {dt})")
             for c, v in enumerate(comps):
                 self.emit(f"{an}[i] = {v}" if len(comps) == 1 else f"{an}[i, {c}] = {v}")
-            names.append(an)
+            # one lane where the NumPy kernel had one (the values of all lanes are equal)
+            names.append(f"{an}[:1]" if a is quad_arg and lane == "uniform" else an)
         seg.tail += seg.lines[start:]
         del seg.lines[start:]
         self.ind = saved

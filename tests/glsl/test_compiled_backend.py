@@ -241,6 +241,35 @@ def test_arrays_and_structs_match_numpy() -> None:
         assert np.all(_eq_mask(got.color, want.color))
 
 
+def test_derivatives_of_lane_invariant_values_match_numpy(monkeypatch) -> None:
+    """The NumPy kernel's derivative of a uniform is 0, even of inf (inf - inf would be
+    NaN): the compiled back end passes such arguments with one lane, as NumPy has them."""
+    monkeypatch.setenv("PYWEBGL_BACKEND", "compiled")
+    head = "#extension GL_OES_standard_derivatives : enable\n" + HEAD + "uniform float u;\n"
+    vs = compile_shader(VS, "vertex")
+    src = head + ("void main() { vec2 p = a.xy * 3.0; p.x += b.z;\n"
+                  " gl_FragColor = vec4(dFdx(p), dFdy(u / 0.0), fwidth(a.z + u)); }")
+    fs = compile_shader(src, "fragment", frozenset({"OES_standard_derivatives"}))
+    assert fs.ok, fs.info_log
+    exe = link_program(vs, fs, {}).executable
+    assert exe.backend["fragment"] == "compiled", exe.backend_reason
+    v = _lanes(256, 5)
+    fc = np.zeros((256, 4), F32)
+    for quads in (True, False):
+        got = exe.run_fragment(v, fc, np.ones(256, bool), None, {"u": np.array([2.0], F32)},
+                               {}, quads)
+        want = exe._np.run_fragment(v, fc, np.ones(256, bool), None,
+                                    {"u": np.array([2.0], F32)}, {}, quads)
+        assert np.all(_eq_mask(got.color, want.color))
+    # a variable assigned a lane-invariant value in one arm: NumPy's shape is a run-time
+    # matter, so that derivative stays on NumPy
+    fs = compile_shader(head + "void main() { vec2 p = a.xy; if (a.z > 0.0) p = vec2(u);\n"
+                        " gl_FragColor = vec4(dFdx(p), 0.0, 1.0); }", "fragment",
+                        frozenset({"OES_standard_derivatives"}))
+    exe = link_program(vs, fs, {}).executable
+    assert exe.backend["fragment"] == "numpy" and "lane shape" in exe.backend_reason
+
+
 def test_split_points_under_masks_match_numpy() -> None:
     # exp2/sin inside divergent ifs, after a discard, and nested in each other
     exe = _link("""void main() {
@@ -390,6 +419,9 @@ LOOKUPS = [
     " gl_FragColor = c + textureCube(q, vec3(uv, 0.5 - uv.x)); }",
     "void main() { gl_FragColor = texture2D(s, vec2(0.3, 0.6)) + "
     "textureCube(q, vec3(uv.x, -1.0, uv.y * 3.0), -0.5); }",
+    "uniform vec2 k; void main() { vec2 c = uv * 2.0; c += vec2(0.1); vec2 d = c.yx;\n"
+    " gl_FragColor = texture2D(s, d) * 0.5 + texture2D(s, k / 0.0) * 0.25 +"
+    " texture2D(s, k) * 0.25; }",
 ]
 
 
