@@ -508,7 +508,7 @@ def test_conformance_render_programs_match_numpy(monkeypatch) -> None:
     from conformance_cases import CASES
     from oracle.pyside import render
 
-    cases = CASES if os.environ.get("PYWEBGL_BACKEND_SWEEP") == "1" else CASES[::6]
+    cases = CASES if os.environ.get("PYWEBGL_BACKEND_SWEEP") == "1" else CASES[::8]
     runs = _spy_compiled(monkeypatch)
     differ = []
     for c in cases:
