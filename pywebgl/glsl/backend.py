@@ -121,8 +121,24 @@ def _load(source: str) -> Any:
 def _uflat(u: dict, key: str, dtype: str, shape: tuple, array: int | None) -> np.ndarray:
     """A uniform's value flattened (array elements, then components column-major), as
     ``codegen_numpy._uload`` reads it."""
+    v = u.get(key)
+    want = _DTYPES[dtype]
+    if type(v) is np.ndarray and v.dtype is want and v.flags.c_contiguous and \
+            v.size == (array or 1) * _size(shape):
+        return v.reshape(-1)  # the common case: the value as the API layer stores it
     v = _uload(u, key, dtype, shape, array)
-    return np.ascontiguousarray(v, dtype=np.bool_ if dtype == "bool" else dtype).reshape(-1)
+    return np.ascontiguousarray(v, dtype=want).reshape(-1)
+
+
+_DTYPES = {"float32": np.dtype(np.float32), "int32": np.dtype(np.int32),
+           "bool": np.dtype(np.bool_)}
+
+
+def _size(shape: tuple) -> int:
+    n = 1
+    for d in shape:
+        n *= d
+    return n
 
 
 def _lanes(v: Any, m: int, width: int) -> np.ndarray:
