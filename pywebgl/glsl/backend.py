@@ -236,8 +236,24 @@ class CompiledExecutable:
         if self._fs is None or m <= 0 or self._warmup > 0:
             return self._np.run_fragment(varyings, frag_coord, front_facing, point_coord,
                                          uniforms, samplers, quads)
-        color, kept = self._fs.run(m, varyings, frag_coord, front_facing, point_coord,
-                                   uniforms, samplers, quads)
+        try:
+            color, kept = self._fs.run(m, varyings, frag_coord, front_facing, point_coord,
+                                       uniforms, samplers, quads)
+        except watchdog.ShaderTimeout:
+            raise
+        except Exception as e:  # noqa: BLE001 - see below
+            if self._fs.compiled:
+                raise
+            # the kernels could not be written, loaded or compiled here (a read-only cache
+            # directory, a Numba that cannot compile): this program stays on NumPy
+            why = f"{type(e).__name__}: {e}"[:200]
+            _warn_once("load:" + why, f"pywebgl: a compiled fragment shader could not be "
+                       f"built ({why}); using NumPy")
+            self._fs = None
+            self.backend = {"vertex": "numpy", "fragment": "numpy"}
+            self.backend_reason = f"fragment shader on NumPy: compiling it failed ({why})"
+            return self._np.run_fragment(varyings, frag_coord, front_facing, point_coord,
+                                         uniforms, samplers, quads)
         return FragmentOutput(color, kept)
 
 

@@ -333,6 +333,17 @@ def test_auto_compiles_a_program_once_it_is_hot(tmp_path, monkeypatch) -> None:
     assert runs[0] == 1
 
 
+def test_an_unusable_kernel_cache_falls_back_to_numpy(tmp_path, monkeypatch) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("not a directory")
+    monkeypatch.setenv("PYWEBGL_KERNEL_CACHE", str(blocker / "shaders"))
+    exe = _link("void main() { gl_FragColor = a * 0.25 + vec4(0.125); }")
+    with pytest.warns(RuntimeWarning, match="could not be built"):
+        got, want = _run_both(exe, _lanes(16, 1))
+    assert _same(got.color, want.color)
+    assert exe.backend["fragment"] == "numpy" and "compiling it failed" in exe.backend_reason
+
+
 def test_backend_selection(monkeypatch) -> None:
     monkeypatch.setenv("PYWEBGL_BACKEND", "numpy")
     assert backend.active()[0] == "numpy"
