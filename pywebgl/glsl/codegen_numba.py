@@ -40,7 +40,7 @@ from typing import Any
 import numpy as np
 
 from . import ast, scalar_builtins
-from .codegen_numpy import JUMPS, has_side_effects, jumps_in
+from .codegen_numpy import has_side_effects, jumps_in
 from .lane_shape import LaneShapes
 from .types import Type
 
@@ -1036,4 +1036,4 @@ def constants(g: Gen) -> tuple[np.ndarray, np.ndarray]:
     return kf.view(np.float32), ki
 
 
-__all__ = ["Decline", "ScalarProgram", "generate", "JUMPS"]
+__all__ = ["Decline", "ScalarProgram", "generate"]
