@@ -52,16 +52,22 @@ def translated_source(compiled: CompiledShader | None) -> str:
     code = getattr(getattr(compiled, "unit", None), "code", None)
     if compiled is None or not compiled.ok or code is None:
         return ""
-    return (f"# pywebgl: GLSL ES 1.00 {compiled.stage} shader as Python over NumPy "
+    dialect = "3.00" if getattr(compiled, "version", 100) == 300 else "1.00"
+    return (f"# pywebgl: GLSL ES {dialect} {compiled.stage} shader as Python over NumPy "
             f"(pywebgl/glsl/codegen_numpy.py)\n{code.source}")  # fmt: skip
 
 
-def compile_shader(source: str, stage: str, extensions: frozenset[str] = frozenset()
-                   ) -> CompiledShader:
-    """Compile one shader (COMPILE_STATUS is ``.ok``, the info log ``.info_log``)."""
+def compile_shader(source: str, stage: str, extensions: frozenset[str] = frozenset(),
+                   max_version: int = 100) -> CompiledShader:
+    """Compile one shader (COMPILE_STATUS is ``.ok``, the info log ``.info_log``).
+
+    ``max_version`` is the newest GLSL ES the context takes: 100 (WebGL 1) or 300 (WebGL 2,
+    where ``#version 300 es`` on the first line selects GLSL ES 3.00; ``.version`` says
+    which dialect compiled)."""
     if stage not in ("vertex", "fragment"):
         stage = "vertex"
-    key = (source, stage, frozenset(extensions or ()))
+    max_version = 300 if max_version == 300 else 100
+    key = (source, stage, frozenset(extensions or ()), max_version)
     try:
         hit = _CACHE.get(key)
     except TypeError:
@@ -75,7 +81,7 @@ def compile_shader(source: str, stage: str, extensions: frozenset[str] = frozens
     try:
         if old < _RECURSION_LIMIT:
             sys.setrecursionlimit(_RECURSION_LIMIT)
-        result = _compile(source, stage, frozenset(extensions or ()), key)
+        result = _compile(source, stage, frozenset(extensions or ()), key, max_version)
     except RecursionError:
         result = CompiledShader(stage, False, compile_log([internal_error(
             1, f"shader too deeply nested (limit {limits.MAX_NESTING_DEPTH})")]))
@@ -96,7 +102,8 @@ def compile_shader(source: str, stage: str, extensions: frozenset[str] = frozens
                                uniforms=list(result.uniforms), varyings=list(result.varyings))
 
 
-def _compile(source: str, stage: str, extensions: frozenset[str], key: tuple) -> CompiledShader:
+def _compile(source: str, stage: str, extensions: frozenset[str], key: tuple,
+             max_version: int = 100) -> CompiledShader:
     from .check import check
     from .codegen_numpy import generate
     from .parser import parse_tokens, preprocess
@@ -105,21 +112,23 @@ def _compile(source: str, stage: str, extensions: frozenset[str], key: tuple) ->
         return CompiledShader(stage, False, compile_log([Diagnostic(
             "ERROR", 0, 0, "", "shader source is not a string")]))
     sink = Sink()
-    pp = preprocess(source, stage, extensions)  # limits.MAX_SOURCE_BYTES, MAX_TOKENS, macros
+    # limits.MAX_SOURCE_BYTES, MAX_TOKENS, macros
+    pp = preprocess(source, stage, extensions, max_version)
     sink.extend(pp.diagnostics)
     if sink.errors:
         locate(source, sink.diags)
-        return CompiledShader(stage, False, compile_log(sink.diags))
-    tree, diags = parse_tokens(pp.tokens)
+        return CompiledShader(stage, False, compile_log(sink.diags), version=pp.version)
+    tree, diags = parse_tokens(pp.tokens, pp.version)
     sink.extend(diags)
     if tree is None or sink.errors:
         locate(source, sink.diags)
         return CompiledShader(stage, False, compile_log(sink.diags))
     sink.line_strings = tree.line_strings
-    unit, checker = check(tree, stage, dict(pp.extensions), sink, extensions)
+    unit, checker = check(tree, stage, dict(pp.extensions), sink, extensions, pp.version)
     attrs, unis, vars_ = checker.interface_info()
     if unit is None or sink.errors:
-        return CompiledShader(stage, False, compile_log(sink.diags), attrs, unis, vars_)
+        return CompiledShader(stage, False, compile_log(sink.diags), attrs, unis, vars_,
+                              version=pp.version)
     unit.source_key = key
     # Section 4.6.1: "#pragma STDGL invariant(all)" makes every output invariant; ANGLE
     # applies it to the vertex shader's varyings (the linker compares invariance)
@@ -133,4 +142,5 @@ def _compile(source: str, stage: str, extensions: frozenset[str], key: tuple) ->
         sink.error(unit.main.line, "", "shader too complex: control flow is nested too deeply "
                    "for this implementation")
         return CompiledShader(stage, False, compile_log(sink.diags), attrs, unis, vars_)
-    return CompiledShader(stage, True, compile_log(sink.diags), attrs, unis, vars_, unit)
+    return CompiledShader(stage, True, compile_log(sink.diags), attrs, unis, vars_, unit,
+                          version=pp.version)

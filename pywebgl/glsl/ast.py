@@ -52,6 +52,18 @@ class IntLit(Expr):
 
 
 @dataclass
+class UIntLit(IntLit):
+    """GLSL ES 3.00 ``12u`` (value 0 .. 2**32-1)."""
+
+
+@dataclass
+class Length(Expr):
+    """GLSL ES 3.00 ``a.length()`` (section 5.9: arrays; vectors and matrices too)."""
+
+    base: Expr = None  # type: ignore[assignment]
+
+
+@dataclass
 class FloatLit(Expr):
     value: float = 0.0
 
@@ -163,6 +175,46 @@ class VarDecl(Stmt):
     type_spec: TypeSpec
     declarators: list[Declarator]
     invariant: bool = False
+    # GLSL ES 3.00 (qualifier also 'in' | 'out'): layout(...) ids (value or None),
+    # 'flat' | 'smooth' | None, centroid, and the qualifier words in source order
+    layout: dict[str, int | None] | None = None
+    interpolation: str | None = None
+    centroid: bool = False
+    qualifier_words: tuple[str, ...] = ()
+
+
+@dataclass
+class InterfaceBlock(Stmt):
+    """GLSL ES 3.00 section 4.3.7: ``layout(std140) uniform Name { members } inst[N];``."""
+
+    qualifier: str  # 'uniform' ('in'/'out' blocks are errors in ES 3.00)
+    block_name: str
+    members: list[VarDecl]
+    instance: str | None = None
+    array_size: Expr | None = None
+    layout: dict[str, int | None] | None = None
+    resolved: Any = None  # layout_es3.BlockLayout, set by the checker
+
+
+@dataclass
+class LayoutDefault(Stmt):
+    """``layout(std140, row_major) uniform;`` (section 4.3.8.3: defaults for later blocks)."""
+
+    qualifier: str
+    layout: dict[str, int | None]
+
+
+@dataclass
+class Switch(Stmt):
+    """GLSL ES 3.00 section 6.2; the body's statements include ``Case`` labels."""
+
+    selector: Expr
+    body: Block
+
+
+@dataclass
+class Case(Stmt):
+    value: Expr | None  # None: ``default:``
 
 
 @dataclass

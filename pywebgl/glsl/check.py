@@ -78,6 +78,9 @@ class Symbol:
     loop_index: bool = False
     is_global: bool = False
     readonly_param: bool = False  # const in
+    interpolation: str = "smooth"  # GLSL ES 3.00 varyings: 'smooth' | 'flat'
+    location: int | None = None  # GLSL ES 3.00 layout(location = N)
+    uniform_key: str = ""  # GLSL ES 3.00 uniform block members: "Block.member"
 
 
 @dataclass(eq=False)
@@ -135,6 +138,9 @@ class Unit:
     code: Any = None  # codegen product (set lazily)
     invariant_builtins: frozenset = frozenset()  # e.g. {"gl_Position"} (section 4.6.1)
     invariant_all: bool = False  # "#pragma STDGL invariant(all)" in a vertex shader (4.6.1)
+    version: int = 100  # 300: GLSL ES 3.00 (check_es3.py)
+    frag_outputs_es3: list = field(default_factory=list)  # 3.00 fragment ``out`` Symbols
+    blocks: list = field(default_factory=list)  # 3.00 uniform blocks (blocks_es3.BlockInfo)
 
 
 class Scope:
@@ -215,6 +221,11 @@ class Checker:
     def pop(self) -> None:
         assert self.scope.parent is not None
         self.scope = self.scope.parent
+
+    def builtin_lookup(self):  # noqa: ANN201 - (lookup, is_builtin) of the built-in table
+        from .builtins import is_builtin, lookup
+
+        return lookup, is_builtin
 
     def ext_on(self, glsl_name: str) -> bool:
         """Whether ``#extension glsl_name`` enabled it (enable, require or warn)."""
@@ -786,8 +797,7 @@ class Checker:
                 self.err(d.line, "main", "main function cannot return a value")
         sig = tuple(str(t) for _, t, _ in params)
         const_params = tuple(bool(p.const) for p in d.params)
-        from .builtins import is_builtin, lookup
-
+        lookup, is_builtin = self.builtin_lookup()
         if is_builtin(d.name) and lookup(d.name, sig) is not None:
             self.err(d.line, d.name, "built-in functions cannot be redefined")
             return
@@ -1469,8 +1479,7 @@ class Checker:
             for f in s:
                 if f.signature() == sig:
                     return self.user_call(e, f)
-        from .builtins import is_builtin, lookup
-
+        lookup, is_builtin = self.builtin_lookup()
         b = lookup(e.name, sig)
         if b is not None:
             return self.builtin_call(e, b, argt)
@@ -1662,10 +1671,16 @@ def tree_too_deep(tree: ast.TranslationUnit) -> int | None:
 
 
 def check(tree: ast.TranslationUnit, stage: str, extensions: dict[str, str],
-          sink: Sink, enabled: frozenset[str] = frozenset()) -> tuple[Unit | None, Checker]:
+          sink: Sink, enabled: frozenset[str] = frozenset(), version: int = 100
+          ) -> tuple[Unit | None, Checker]:
     """``extensions``: the shader's #extension behaviours (GLSL names); ``enabled``: the
     WebGL extensions enabled on the context (some built-in constants follow them)."""
-    c = Checker(stage, extensions, sink, enabled)
+    if version == 300:
+        from .check_es3 import CheckerES3
+
+        c: Checker = CheckerES3(stage, extensions, sink, enabled)
+    else:
+        c = Checker(stage, extensions, sink, enabled)
     unit = c.run(tree)
     return unit, c
 

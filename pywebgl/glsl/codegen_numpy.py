@@ -255,6 +255,10 @@ def _cv(a: np.ndarray, kind: str) -> np.ndarray:
         return a if a.dtype == F32 else a.astype(F32)
     if kind == "int":
         return a if a.dtype == I32 else a.astype(I32)
+    if kind == "uint":  # GLSL ES 3.00: int <-> uint keep the bit pattern
+        if a.dtype == np.uint32:
+            return a
+        return (a.astype(np.int64) if a.dtype.kind == "f" else a).astype(np.uint32)
     return a if a.dtype == np.bool_ else (a != 0)
 
 
@@ -1020,8 +1024,10 @@ def jumps_in(s: ast.Stmt | None, memo: dict) -> frozenset[str]:
             r |= jumps_in(x, memo)
     elif isinstance(s, ast.If):
         r |= jumps_in(s.then, memo) | jumps_in(s.other, memo)
-    elif isinstance(s, ast.For):
+    elif isinstance(s, (ast.For, ast.While, ast.DoWhile)):
         r |= jumps_in(s.body, memo) - {"break", "continue"}
+    elif isinstance(s, ast.Switch):  # GLSL ES 3.00: break leaves the switch
+        r |= jumps_in(s.body, memo) - {"break"}
     if memo.get("_discarding", True) and _calls_discarding(s):
         r.add("discard")
     memo[key] = frozenset(r)
@@ -1043,6 +1049,10 @@ def _calls_discarding(s: Any) -> bool:
         exprs = [s.cond, s.step]
         if s.init is not None and _calls_discarding(s.init):
             return True
+    elif isinstance(s, (ast.While, ast.DoWhile)):
+        exprs = [s.cond]
+    elif isinstance(s, ast.Switch):
+        exprs = [s.selector]
     stack = [e for e in exprs if e is not None]
     while stack:
         e = stack.pop()
@@ -1318,8 +1328,12 @@ def generate(unit: Any) -> Kernel:
     key = unit.source_key
     if key and key in _CACHE:
         return _CACHE[key]
+    es3 = getattr(unit, "version", 100) == 300
+    if es3:
+        from .codegen_es3 import EmitterES3, FunctionGenES3, helpers_es3
+    emitter_cls, gen_cls = (EmitterES3, FunctionGenES3) if es3 else (Emitter, FunctionGen)
     pool = ConstPool()
-    head = Emitter(pool, unit.stage)
+    head = emitter_cls(pool, unit.stage)
     head.ind = 1
     em = head.emit
     writable: list[str] = ["_D"]
@@ -1328,18 +1342,26 @@ def generate(unit: Any) -> Kernel:
         st = sym.storage
         if st == "uniform":
             if sym.used:
-                em(f"{sym.uid} = {uniform_loader(sym.type, sym.name)}")
+                em(f"{sym.uid} = {uniform_loader(sym.type, sym.uniform_key or sym.name)}")
         elif st == "attribute":
             if sym.used:
-                em(f"{sym.uid} = A[{sym.name!r}]")
+                kind = sym.type.kind  # 3.00 int/uint inputs arrive as float32 values
+                em(f"{sym.uid} = A[{sym.name!r}]" if kind == "float" else
+                   f"{sym.uid} = _cv(A[{sym.name!r}], {kind!r})")
+        elif st == "fragout":  # GLSL ES 3.00 fragment outputs
+            em(f"{sym.uid} = {head.const(zero_value(sym.type))}")
+            writable.append(sym.uid)
         elif st == "varying":
             if unit.stage == "fragment":
                 if sym.used:
-                    em(f"{sym.uid} = V[{sym.name!r}]")
+                    em(f"{sym.uid} = V[{sym.name!r}]" if sym.type.kind == "float" else
+                       f"{sym.uid} = V[{sym.name!r}].view(np.{DTYPE[sym.type.kind]})")
             else:
                 em(f"{sym.uid} = {head.const(zero_value(sym.type))}")
                 writable.append(sym.uid)
                 outputs[sym.name] = sym.uid
+                if sym.type.kind != "float":  # flat integer varyings travel as their bits
+                    outputs[sym.name] = f"_bits({sym.uid})"
         else:  # plain globals and consts
             if init is not None:
                 em(f"{sym.uid} = {head.ex(init)}")
@@ -1353,6 +1375,9 @@ def generate(unit: Any) -> Kernel:
     if "gl_DrawID" in used:  # WEBGL_multi_draw: U["gl_DrawID"], 0 when the draw gives none
         em(f"b_gl_DrawID = {uniform_loader(Type('int'), 'gl_DrawID')}")
     if unit.stage == "vertex":
+        for name in ("gl_VertexID", "gl_InstanceID"):  # GLSL ES 3.00: B supplies them
+            if name in used:
+                em(f"b_{name} = _cv(np.asarray(B.get({name!r}, np.zeros(1, I32))), 'int')")
         em(f"b_gl_Position = {head.const(zero_value(Type('vec4')))}")
         em(f"b_gl_PointSize = {head.const(np.ones(1, dtype=F32))}")
         writable += ["b_gl_Position", "b_gl_PointSize"]
@@ -1364,14 +1389,17 @@ def generate(unit: Any) -> Kernel:
         size = unit.frag_data_size
         em(f"b_gl_FragData = {head.const(zero_value(Type('vec4', None, size)))}")
         writable += ["b_gl_FragColor", "b_gl_FragData"]
-        if unit.writes_frag_depth:  # EXT_frag_depth
-            em(f"b_gl_FragDepthEXT = {head.const(zero_value(Type('float')))}")
-            writable.append("b_gl_FragDepthEXT")
+        depth_name = "b_gl_FragDepth" if es3 else "b_gl_FragDepthEXT"
+        if unit.writes_frag_depth:  # EXT_frag_depth; GLSL ES 3.00 gl_FragDepth
+            # (the default is the fragment's window z, gl_FragCoord.z)
+            em(f"{depth_name} = B['gl_FragCoord'][:, 2].copy()" if es3 else
+               f"{depth_name} = {head.const(zero_value(Type('float')))}")
+            writable.append(depth_name)
     em("_D = False")
     body_lines: list[str] = []
     tmp = head.tmp
     for f in unit.functions:
-        g = FunctionGen(pool, unit.stage, f, f is unit.main, writable,
+        g = gen_cls(pool, unit.stage, f, f is unit.main, writable,
                         any(h.discards for h in unit.functions))
         g.tmp = tmp
         body_lines += g.generate()
@@ -1385,13 +1413,19 @@ def generate(unit: Any) -> Kernel:
     else:
         color = "b_gl_FragData[:, 0]" if unit.writes_frag_data else "b_gl_FragColor"
         extra = ""
+        if es3:
+            from .codegen_es3 import frag_outputs_source
+
+            color, extra = frag_outputs_source(unit)
         if unit.writes_frag_data and unit.frag_data_size > 1:  # WEBGL_draw_buffers
             extra += ", 'data': b_gl_FragData"
         if unit.writes_frag_depth:
-            extra += ", 'depth': b_gl_FragDepthEXT"
+            extra += f", 'depth': {depth_name}"
         lines.append(f"    return {{'color': {color}, 'discard': _D{extra}}}")
     source = "\n".join(lines) + "\n"
     ns = _helpers()
+    if es3:
+        ns.update(helpers_es3())
     ns.update(pool.values)
     code = compile(source, "<glsl-kernel>", "exec")
     exec(code, ns)  # noqa: S102 - our own generated source

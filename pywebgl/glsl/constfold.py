@@ -22,19 +22,21 @@ _NS: dict[str, Any] | None = None
 def _namespace() -> dict[str, Any]:
     global _NS
     if _NS is None:
+        from .codegen_es3 import helpers_es3
         from .codegen_numpy import _helpers
 
-        _NS = _helpers()
+        _NS = {**_helpers(), **helpers_es3()}
     return _NS
 
 
 def fold(e: ast.Expr) -> Any:
     """The value of ``e`` (whose operands are already folded), or None."""
-    from .codegen_numpy import ConstPool, Emitter
+    from .codegen_es3 import EmitterES3
+    from .codegen_numpy import ConstPool
 
     try:
         pool = ConstPool()
-        em = Emitter(pool)
+        em = EmitterES3(pool)  # (a superset of the 1.00 Emitter: same code for 1.00 trees)
         em.ind = 0
         src = em.ex(e)
         ns = dict(_namespace())
@@ -56,7 +58,7 @@ def _normalise(v: Any, t: Any) -> Any:
     if t is None or t.struct is not None or t.is_sampler:
         return None
     kind = t.kind
-    dt = {"float": np.float32, "int": np.int32, "bool": np.bool_}[kind]
+    dt = {"float": np.float32, "int": np.int32, "uint": np.uint32, "bool": np.bool_}[kind]
     if v.dtype != dt:
         v = v.astype(dt)
     if v.ndim == 0:

@@ -122,6 +122,7 @@ class CompiledShader:
     varyings: list[VariableInfo] = field(default_factory=list)
     # Opaque to the API layer: the checked, typed program the linker consumes.
     unit: object | None = None
+    version: int = 100  # GLSL ES version that compiled: 100, or 300 for "#version 300 es"
 
 
 @dataclass(frozen=True)

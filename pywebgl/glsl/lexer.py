@@ -18,6 +18,7 @@ import struct
 
 from pywebgl.limits import MAX_IDENTIFIER_LENGTH
 
+from .lexer_es3 import KEYWORDS_ES3, RESERVED_ES3, unsigned_literal
 from .tokens import Diagnostic, Token, TokenKind
 
 # Section 3.6: keywords of GLSL ES 1.00 (``true``/``false`` become BOOL_CONSTANT tokens).
@@ -182,17 +183,19 @@ def number_error(text: str) -> str:
 
 
 def classify(
-    tok: PPToken, line: int, string: int, diags: list[Diagnostic]
+    tok: PPToken, line: int, string: int, diags: list[Diagnostic], es3: bool = False
 ) -> Token:
-    """Final token for a pp-token that reached the parser, at reported ``line``/``string``."""
+    """Final token for a pp-token that reached the parser, at reported ``line``/``string``;
+    ``es3``: the GLSL ES 3.00 keyword lists and literals (``lexer_es3``)."""
     kind = tok.kind
     text = tok.text
+    keywords, reserved = (KEYWORDS_ES3, RESERVED_ES3) if es3 else (KEYWORDS, RESERVED)
     if kind == "id":
-        if text in KEYWORDS:
+        if text in keywords:
             if text == "true" or text == "false":
                 return Token(TokenKind.BOOL_CONSTANT, text, line, string, text == "true")
             return Token(TokenKind.KEYWORD, text, line, string)
-        if text in RESERVED:
+        if text in reserved:
             # The parser reports the use ("Illegal use of reserved word"); not reported here so
             # that the info log has one line per problem.
             return Token(TokenKind.RESERVED, text, line, string)
@@ -205,12 +208,19 @@ def classify(
         value, err = parse_int_literal(text)
         if value is not None:
             return Token(TokenKind.INT_CONSTANT, text, line, string, value)
+        if err is OVERFLOW and es3:  # ES 3.00 section 4.1.3: a compile-time error
+            diags.append(Diagnostic("ERROR", string, line, text, OVERFLOW))
+            return Token(TokenKind.INT_CONSTANT, text, line, string, 0)
         if err is OVERFLOW:
             diags.append(Diagnostic("WARNING", string, line, text, "Integer overflow"))
             return Token(TokenKind.INT_CONSTANT, text, line, string, -1)
         if err is not None:
             diags.append(Diagnostic("ERROR", string, line, text, err))
             return Token(TokenKind.INT_CONSTANT, text, line, string, 0)
+        if es3:
+            es3_tok = classify_es3_number(text, line, string, diags)
+            if es3_tok is not None:
+                return es3_tok
         if FLOAT_RE.match(text):
             v = float(text)
             if v > FLOAT_MAX:
@@ -267,13 +277,39 @@ make_token = _token_factory()
 
 # Diagnostic-free classifications by token text (a pp-token's kind is a function of its text).
 TOKEN_CACHE: dict[str, tuple[TokenKind, object]] = {}
+TOKEN_CACHE_ES3: dict[str, tuple[TokenKind, object]] = {}
+
+
+def classify_es3_number(text: str, line: int, string: int, diags: list[Diagnostic]
+                        ) -> Token | None:
+    """GLSL ES 3.00 section 4.1.3/4.1.4: ``12u``/``0x1Fu`` unsigned constants and the ``f``
+    suffix of floating-point constants; None for other pp-numbers."""
+    digits = unsigned_literal(text)
+    if digits is not None:
+        value, err = parse_int_literal(digits)
+        if value is not None:
+            return Token(TokenKind.UINT_CONSTANT, text, line, string, value & 0xFFFFFFFF)
+        if err is OVERFLOW:
+            diags.append(Diagnostic("ERROR", string, line, text, OVERFLOW))
+            return Token(TokenKind.UINT_CONSTANT, text, line, string, 0)
+        return None
+    if text[-1] in "fF" and not text.lower().startswith("0x") and FLOAT_RE.match(text[:-1]):
+        v = float(text[:-1])
+        if v > FLOAT_MAX:
+            diags.append(Diagnostic("WARNING", string, line, text,
+                                    "float constant overflow, clamped to the largest float"))
+            v = FLOAT_MAX
+        return Token(TokenKind.FLOAT_CONSTANT, text, line, string, v)
+    return None
 
 
 def classify_all(
-    toks: list[PPToken], line_delta: int, string: int, diags: list[Diagnostic]
+    toks: list[PPToken], line_delta: int, string: int, diags: list[Diagnostic],
+    es3: bool = False,
 ) -> list[Token]:
-    """``classify`` for a run of tokens, using and filling ``TOKEN_CACHE``."""
-    cache = TOKEN_CACHE
+    """``classify`` for a run of tokens, using and filling ``TOKEN_CACHE`` (``TOKEN_CACHE_ES3``
+    for GLSL ES 3.00)."""
+    cache = TOKEN_CACHE_ES3 if es3 else TOKEN_CACHE
     if len(cache) > 200_000:
         cache.clear()
     out: list[Token] = []
@@ -286,7 +322,7 @@ def classify_all(
             append(make(hit[0], text, t.line + line_delta, string, hit[1]))
             continue
         n = len(diags)
-        tok = classify(t, t.line + line_delta, string, diags)
+        tok = classify(t, t.line + line_delta, string, diags, es3)
         if t.kind == "other":  # reported; not a token the parser should see
             continue
         if len(diags) == n:

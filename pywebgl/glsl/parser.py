@@ -663,10 +663,17 @@ class Parser:
         raise self.error()
 
 
-def parse_tokens(tokens: list[Token]) -> tuple[ast.TranslationUnit | None, list[Diagnostic]]:
+def parse_tokens(tokens: list[Token], version: int = 100
+                 ) -> tuple[ast.TranslationUnit | None, list[Diagnostic]]:
     """Parse a token stream; returns (tree or None, diagnostics).  The tree's
-    ``line_strings`` maps a line to its source-string number where that is not 0."""
-    p = Parser(tokens)
+    ``line_strings`` maps a line to its source-string number where that is not 0.
+    ``version`` 300 parses the GLSL ES 3.00 grammar (``parser_es3``)."""
+    if version == 300:
+        from .parser_es3 import ParserES3
+
+        p: Parser = ParserES3(tokens)
+    else:
+        p = Parser(tokens)
     try:
         tree = p.parse_unit()
     except ParseError as e:
@@ -675,8 +682,9 @@ def parse_tokens(tokens: list[Token]) -> tuple[ast.TranslationUnit | None, list[
     return tree, []
 
 
-def preprocess(source: str, stage: str, extensions: frozenset[str]) -> PreprocessResult:
+def preprocess(source: str, stage: str, extensions: frozenset[str], max_version: int = 100
+               ) -> PreprocessResult:
     """The real preprocessor (``preprocess.py``); kept here so callers import one front end."""
     from .preprocess import preprocess as real
 
-    return real(source, stage, extensions)
+    return real(source, stage, extensions, max_version)

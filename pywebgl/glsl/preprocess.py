@@ -110,8 +110,9 @@ class _Abort(Exception):
 
 
 class _Preprocessor:
-    def __init__(self, stage: str, extensions: frozenset[str]) -> None:
+    def __init__(self, stage: str, extensions: frozenset[str], max_version: int = 100) -> None:
         self.stage = stage
+        self.max_version = max_version  # 300: a WebGL 2 context also takes "#version 300 es"
         self.diags: list[Diagnostic] = []
         self.phys: list[int] = []  # physical line of each diagnostic, for the final ordering
         # (first physical line, line delta, string number) from each #line on, for remapping
@@ -370,7 +371,7 @@ class _Preprocessor:
         if any(t.kind == "id" and t.text in self.macros for t in toks):
             toks = self.expand(toks)
         new: list[Diagnostic] = []
-        out.extend(classify_all(toks, self.line_delta, self.string, new))
+        out.extend(classify_all(toks, self.line_delta, self.string, new, self.version == 300))
         for d in new:
             self.report(d.severity, d.line - self.line_delta, d.token, d.message)
         if len(out) > MAX_TOKENS:  # macros expanded the text past the limit
@@ -526,9 +527,29 @@ class _Preprocessor:
             self.error(line, "version", "invalid #version directive")
             return
         value, _ = parse_int_literal(args[0].text)
+        if value == 300 and self.max_version >= 300:
+            # GLSL ES 3.00.6 section 3.4: "#version 300 es"; the profile is required.  As in
+            # ANGLE (conformance2/glsl3/misplaced-version-directive) it must be on the first
+            # line: not even a comment or a newline before it
+            if name_tok.line != 1:
+                self.error(line, "version", "#version 300 es must be on the first line")
+                return
+            if len(args) < 2 or args[1].text != "es":
+                self.error(line, args[0].text, "versions above 100 require the 'es' profile")
+                return
+            if len(args) > 2:
+                self.error(args[2].line, args[2].text, "unexpected token after #version 300 es")
+                return
+            self.version = 300
+            self.macros["__VERSION__"] = _Macro("__VERSION__", None, [PPToken("num", "300", 0)],
+                                                predefined=True)
+            return
         if value != 100:
+            accepted = "100 and 300" if self.max_version >= 300 else "100"
+            webgl = "WebGL 2.0" if self.max_version >= 300 else "WebGL 1.0"
             self.error(line, args[0].text,
-                       f"version number {args[0].text} not supported (WebGL 1.0 accepts 100)")
+                       f"version number {args[0].text} not supported ({webgl} accepts "
+                       f"{accepted})")
             return
         if len(args) > 1:
             self.error(args[1].line, args[1].text, "unexpected token after #version 100")
@@ -969,11 +990,12 @@ class _ExprEval:
 
 
 def preprocess(
-    source: str, stage: str, extensions: frozenset[str] = frozenset()
+    source: str, stage: str, extensions: frozenset[str] = frozenset(), max_version: int = 100
 ) -> PreprocessResult:
-    """Preprocess one GLSL ES 1.00 shader; never raises.  ``stage`` is "vertex" or "fragment";
-    ``extensions`` are the WebGL extension names enabled on the context."""
-    pp = _Preprocessor(stage, frozenset(extensions))
+    """Preprocess one GLSL ES shader; never raises.  ``stage`` is "vertex" or "fragment";
+    ``extensions`` are the WebGL extension names enabled on the context; ``max_version``
+    300 accepts ``#version 300 es`` (WebGL 2), which the result's ``version`` reports."""
+    pp = _Preprocessor(stage, frozenset(extensions), max_version)
     # Hundreds of thousands of small acyclic objects: the cyclic GC would rescan the growing
     # heap again and again (more than half the run time on a 1 MB source), so pause it.
     gc_was_enabled = gc.isenabled()

@@ -16,6 +16,7 @@ class TokenKind(Enum):
     KEYWORD = "keyword"  # GLSL ES 1.00 keywords (section 3.6)
     RESERVED = "reserved"  # reserved keywords (section 3.6 list); using one is an error
     INT_CONSTANT = "intconstant"  # decimal, octal or hex; ``value`` holds the int
+    UINT_CONSTANT = "uintconstant"  # GLSL ES 3.00 ``12u``; ``value`` holds 0 .. 2**32-1
     FLOAT_CONSTANT = "floatconstant"  # ``value`` holds the float
     BOOL_CONSTANT = "boolconstant"  # true/false; ``value`` holds the bool
     OPERATOR = "operator"  # punctuation and operators: "+=", "(", ";", ...

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from .types_es3 import SAMPLER_INFO, UINT_TYPES
+
 # name -> (scalar kind, vector size or matrix columns, is matrix)
 BASIC: dict[str, tuple[str, int, bool]] = {
     "float": ("float", 1, False),
@@ -31,14 +33,18 @@ BASIC: dict[str, tuple[str, int, bool]] = {
     "samplerCube": ("sampler", 1, False),
     "void": ("void", 0, False),
 }
+# GLSL ES 3.00 (types_es3.py): uint/uvecN and the samplers of section 4.1.7
+BASIC.update(UINT_TYPES)
+BASIC.update({name: ("sampler", 1, False) for name in SAMPLER_INFO if name not in BASIC})
 
 VEC_NAME = {
     ("float", 1): "float", ("float", 2): "vec2", ("float", 3): "vec3", ("float", 4): "vec4",
     ("int", 1): "int", ("int", 2): "ivec2", ("int", 3): "ivec3", ("int", 4): "ivec4",
     ("bool", 1): "bool", ("bool", 2): "bvec2", ("bool", 3): "bvec3", ("bool", 4): "bvec4",
+    ("uint", 1): "uint", ("uint", 2): "uvec2", ("uint", 3): "uvec3", ("uint", 4): "uvec4",
 }  # fmt: skip
 
-DTYPE = {"float": "float32", "int": "int32", "bool": "bool"}
+DTYPE = {"float": "float32", "int": "int32", "uint": "uint32", "bool": "bool"}
 
 
 @dataclass(eq=False)
@@ -73,7 +79,7 @@ class Type:
 
     @property
     def kind(self) -> str:
-        """'float' | 'int' | 'bool' | 'sampler' | 'void' | 'struct'."""
+        """'float' | 'int' | 'uint' | 'bool' | 'sampler' | 'void' | 'struct'."""
         if self.struct is not None:
             return "struct"
         return BASIC[self.name][0]
@@ -95,13 +101,14 @@ class Type:
     @property
     def is_scalar(self) -> bool:
         return (self.struct is None and self.array is None and not BASIC[self.name][2]
-                and BASIC[self.name][1] == 1 and BASIC[self.name][0] in ("float", "int", "bool"))
+                and BASIC[self.name][1] == 1
+                and BASIC[self.name][0] in ("float", "int", "uint", "bool"))
 
     @property
     def is_numeric_basic(self) -> bool:
         """Scalar, vector or matrix (no arrays, structs, samplers, void)."""
         return (self.struct is None and self.array is None
-                and BASIC[self.name][0] in ("float", "int", "bool"))
+                and BASIC[self.name][0] in ("float", "int", "uint", "bool"))
 
     @property
     def is_sampler(self) -> bool:
@@ -164,3 +171,4 @@ INT = Type("int")
 BOOL = Type("bool")
 VOID = Type("void")
 VEC4 = Type("vec4")
+UINT = Type("uint")
