@@ -132,8 +132,14 @@ def _compile(source: str, stage: str, extensions: frozenset[str], key: tuple,
     unit.source_key = key
     # Section 4.6.1: "#pragma STDGL invariant(all)" makes every output invariant; ANGLE
     # applies it to the vertex shader's varyings (the linker compares invariance)
-    unit.invariant_all = stage == "vertex" and any(
-        "".join(p.split()) == "STDGLinvariant(all)" for p in pp.pragmas)
+    invariant_all = any("".join(p.split()) == "STDGLinvariant(all)" for p in pp.pragmas)
+    unit.invariant_all = stage == "vertex" and invariant_all
+    if invariant_all and stage == "fragment" and pp.version == 300:
+        # GLSL ES 3.00 section 4.6.1: the pragma is an error in a fragment shader
+        sink.error(1, "invariant", "#pragma STDGL invariant(all) can not be used in a "
+                   "fragment shader")
+        return CompiledShader(stage, False, compile_log(sink.diags), attrs, unis, vars_,
+                              version=pp.version)
     try:
         unit.code = generate(unit)
     except (SyntaxError, RecursionError, MemoryError):

@@ -183,6 +183,8 @@ class _Abort(Exception):
 
 
 class Checker:
+    version = 100  # the GLSL ES version checked (check_es3.CheckerES3: 300)
+
     def __init__(self, stage: str, extensions: dict[str, str], sink: Sink,
                  enabled: frozenset[str] = frozenset()) -> None:
         self.context_extensions = enabled
@@ -750,12 +752,15 @@ class Checker:
         return True
 
     # -- functions -----------------------------------------------------------------------
+    def resolve_return_type(self, spec: ast.TypeSpec) -> Type | None:
+        return self.resolve_type(spec)
+
     def function(self, d: ast.FunctionDecl) -> None:
-        ret = self.resolve_type(d.return_spec)
+        ret = self.resolve_return_type(d.return_spec)
         if ret is None:
             return
         self.check_name(d.name, d.line)
-        if ret.contains_array():
+        if ret.contains_array() and self.version < 300:
             self.err(d.line, d.name, "functions cannot return arrays")
         if ret.contains_sampler():
             self.err(d.line, d.name, "functions cannot return samplers")

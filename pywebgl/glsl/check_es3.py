@@ -77,7 +77,8 @@ class CheckerES3(StatementRules, Checker):
     def frag_output_count(self) -> int:
         if self.stage != "fragment":
             return 0
-        return max((s.location + (s.type.array or 1) for s in self.frag_outputs), default=0)
+        return max(((s.location or 0) + (s.type.array or 1) for s in self.frag_outputs),
+                   default=0)
 
     def precision_decl(self, d: ast.PrecisionDecl) -> None:
         if d.type_name not in ("float", "int") and d.type_name not in SAMPLER_INFO:
@@ -107,6 +108,14 @@ class CheckerES3(StatementRules, Checker):
                      "implementation yet")
             return None
         return super().resolve_type(spec)
+
+    def resolve_return_type(self, spec: ast.TypeSpec) -> Type | None:
+        """Section 6.1 of 3.00: functions may return arrays (``float[2] f()``)."""
+        t = self.resolve_type(spec)
+        if t is None or spec.array_size is None:
+            return t
+        n = self.array_size(spec.array_size, spec.line)
+        return None if n is None else t.with_array(n)
 
     # -- declarations (section 4.3) ----------------------------------------------------------
     def external(self, d: ast.Stmt) -> None:
@@ -332,6 +341,7 @@ class CheckerES3(StatementRules, Checker):
             unit.frag_outputs_es3 = list(self.frag_outputs)
             unit.frag_outputs = self.frag_output_count()
             unit.writes_frag_depth = "gl_FragDepth" in self.builtins_used
+            unit.blocks = list(self.__dict__.get("blocks", []))
         return unit
 
     def interface_info(self):  # noqa: ANN201 - as Checker.interface_info
@@ -351,7 +361,44 @@ class CheckerES3(StatementRules, Checker):
             return UINT
         if isinstance(e, ast.Length):
             return self.length_method(e)
+        if isinstance(e, ast.Ternary):
+            return self.ternary(e)
+        if isinstance(e, ast.Comma):
+            self.expr(e.left)
+            rt = self.expr(e.right)
+            for side in (e.left, e.right):
+                if side.type is not None and self.opaque_operand(side.type):
+                    self.err(e.line, ",", "sequence operator is not allowed for void, arrays "
+                             "or structs containing arrays (WebGL 2.0 section 5.26)")
+                    return None
+            # section 4.3.3 of 3.00: a sequence is never a constant expression
+            return rt
         return super()._expr(e)
+
+    @staticmethod
+    def opaque_operand(t: Type) -> bool:
+        return t.is_void or t.is_array or (t.struct is not None and t.contains_array())
+
+    def ternary(self, e: ast.Ternary) -> Type | None:
+        ct = self.expr(e.cond)
+        at = self.expr(e.then)
+        bt = self.expr(e.other)
+        if ct is not None and ct != BOOL:
+            self.err(e.line, "?:", "boolean expression expected")
+            return None
+        if at is None or bt is None:
+            return None
+        if at != bt:
+            return self.bad_operands("?:", at, bt, e.line)
+        if self.opaque_operand(at):
+            self.err(e.line, "?:", "ternary operator is not allowed for void, arrays or "
+                     "structs containing arrays (WebGL 2.0 section 5.26)")
+            return None
+        if e.cond.const is not None and e.then.const is not None and \
+                e.other.const is not None:
+            e.type = at
+            self.fold(e)
+        return at
 
     def length_method(self, e: ast.Length) -> Type | None:
         t = self.expr(e.base)

@@ -96,6 +96,26 @@ BASIC_TYPES: dict[str, tuple[int, tuple[int, ...], str]] = {
     "sampler2D": (GL_SAMPLER_2D, (), "int32"),
     "samplerCube": (GL_SAMPLER_CUBE, (), "int32"),
 }
+# GLSL ES 3.00 (WebGL 2.0 IDL values): uint values are uint32 arrays, samplers int32 units.
+BASIC_TYPES.update({
+    "uint": (0x1405, (), "uint32"),
+    "uvec2": (0x8DC6, (2,), "uint32"),
+    "uvec3": (0x8DC7, (3,), "uint32"),
+    "uvec4": (0x8DC8, (4,), "uint32"),
+    "sampler3D": (0x8B5F, (), "int32"),
+    "sampler2DShadow": (0x8B62, (), "int32"),
+    "sampler2DArray": (0x8DC1, (), "int32"),
+    "sampler2DArrayShadow": (0x8DC4, (), "int32"),
+    "samplerCubeShadow": (0x8DC5, (), "int32"),
+    "isampler2D": (0x8DCA, (), "int32"),
+    "isampler3D": (0x8DCB, (), "int32"),
+    "isamplerCube": (0x8DCC, (), "int32"),
+    "isampler2DArray": (0x8DCF, (), "int32"),
+    "usampler2D": (0x8DD2, (), "int32"),
+    "usampler3D": (0x8DD3, (), "int32"),
+    "usamplerCube": (0x8DD4, (), "int32"),
+    "usampler2DArray": (0x8DD7, (), "int32"),
+})
 
 
 @dataclass(frozen=True)
@@ -163,6 +183,11 @@ class VaryingSlot:
     array_size: int
     components: int  # floats this varying takes in the packed block
     offset: int  # first column in the packed (n, V) block
+    # GLSL ES 3.00 ``flat``: not interpolated, every fragment of a primitive takes the
+    # provoking vertex's value (the last vertex, ES 3.0 section 2.18) -- and int/uint
+    # varyings travel as their bit patterns in these float32 columns, so the rasterizer
+    # must copy them, never compute with them
+    flat: bool = False
 
 
 class Sampler(Protocol):

@@ -183,10 +183,12 @@ def number_error(text: str) -> str:
 
 
 def classify(
-    tok: PPToken, line: int, string: int, diags: list[Diagnostic], es3: bool = False
+    tok: PPToken, line: int, string: int, diags: list[Diagnostic], es3: bool = False,
+    ident_limit: int = MAX_IDENTIFIER_LENGTH,
 ) -> Token:
     """Final token for a pp-token that reached the parser, at reported ``line``/``string``;
-    ``es3``: the GLSL ES 3.00 keyword lists and literals (``lexer_es3``)."""
+    ``es3``: the GLSL ES 3.00 keyword lists and literals (``lexer_es3``); ``ident_limit``:
+    the longest identifier (WebGL 1.0: 256, WebGL 2.0 section 4.1: 1024, either version)."""
     kind = tok.kind
     text = tok.text
     keywords, reserved = (KEYWORDS_ES3, RESERVED_ES3) if es3 else (KEYWORDS, RESERVED)
@@ -199,10 +201,11 @@ def classify(
             # The parser reports the use ("Illegal use of reserved word"); not reported here so
             # that the info log has one line per problem.
             return Token(TokenKind.RESERVED, text, line, string)
-        if len(text) > MAX_IDENTIFIER_LENGTH:
-            # WebGL 1.0 spec: identifiers longer than 256 characters fail compilation.
+        if len(text) > ident_limit:
+            # WebGL 1.0 spec: identifiers longer than 256 characters fail compilation (WebGL
+            # 2.0 section 4.1: 1024 characters)
             diags.append(Diagnostic("ERROR", string, line, text[:32] + "...",
-                                    f"identifier longer than {MAX_IDENTIFIER_LENGTH} characters"))
+                                    f"identifier longer than {ident_limit} characters"))
         return Token(TokenKind.IDENTIFIER, text, line, string)
     if kind == "num":
         value, err = parse_int_literal(text)
@@ -305,7 +308,7 @@ def classify_es3_number(text: str, line: int, string: int, diags: list[Diagnosti
 
 def classify_all(
     toks: list[PPToken], line_delta: int, string: int, diags: list[Diagnostic],
-    es3: bool = False,
+    es3: bool = False, ident_limit: int = MAX_IDENTIFIER_LENGTH,
 ) -> list[Token]:
     """``classify`` for a run of tokens, using and filling ``TOKEN_CACHE`` (``TOKEN_CACHE_ES3``
     for GLSL ES 3.00)."""
@@ -322,10 +325,10 @@ def classify_all(
             append(make(hit[0], text, t.line + line_delta, string, hit[1]))
             continue
         n = len(diags)
-        tok = classify(t, t.line + line_delta, string, diags, es3)
+        tok = classify(t, t.line + line_delta, string, diags, es3, ident_limit)
         if t.kind == "other":  # reported; not a token the parser should see
             continue
-        if len(diags) == n:
+        if len(diags) == n and len(text) <= MAX_IDENTIFIER_LENGTH:  # (limits differ)
             cache[text] = (tok.kind, tok.value)
         append(tok)
     return out

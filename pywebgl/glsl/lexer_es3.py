@@ -8,6 +8,9 @@ section 3): the keyword and reserved-word lists of section 3.8 and unsigned inte
 
 from __future__ import annotations
 
+# WebGL 2.0 section 4.1 ("Maximum Length of Identifiers"): 1024 characters (1.00: 256)
+MAX_IDENTIFIER_LENGTH_ES3 = 1024
+
 # Section 3.8: keywords (``true``/``false`` still become BOOL_CONSTANT tokens).
 KEYWORDS_ES3: frozenset[str] = frozenset(
     """

@@ -46,6 +46,7 @@ import numpy as np
 
 from pywebgl import limits
 
+from . import link_es3
 from .diagnostics import link_log
 from .interface import (
     BASIC_TYPES,
@@ -72,6 +73,8 @@ _PACK = {
     "bvec3": (3, 1, 4), "vec2": (2, 1, 5), "ivec2": (2, 1, 5), "bvec2": (2, 1, 5),
     "float": (1, 1, 6), "int": (1, 1, 6), "bool": (1, 1, 6), "sampler2D": (1, 1, 6),
     "samplerCube": (1, 1, 6),
+    # GLSL ES 3.00 types, packed like their int counterparts
+    "uvec4": (4, 1, 2), "uvec3": (3, 1, 4), "uvec2": (2, 1, 5), "uint": (1, 1, 6),
 }  # fmt: skip
 
 
@@ -196,7 +199,7 @@ def uniform_slots(name: str, t: Type) -> list[UniformSlot]:
 
 
 def _sampler_count(t: Type) -> int:
-    return sum(n for tn, n in leaves(t) if tn in ("sampler2D", "samplerCube"))
+    return sum(n for tn, n in leaves(t) if Type(tn).is_sampler)
 
 
 # ------------------------------------------------------------------------ executable --
@@ -390,6 +393,12 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
         return LinkResult(False, link_log(errors))
     vu, fu = vs.unit, fs.unit
     vsyms = {s.name: s for s, _ in vu.globals}
+    es3 = 300 in (getattr(vu, "version", 100), getattr(fu, "version", 100))
+    if es3:  # GLSL ES 3.00 rules (link_es3.py)
+        errors += link_es3.version_errors(vu, fu) + link_es3.block_errors(vu, fu)
+        if errors:
+            return LinkResult(False, link_log(errors))
+        bindings = link_es3.attribute_bindings(vu, bindings)
 
     # 2. varyings
     slots: list[VaryingSlot] = []
@@ -409,7 +418,10 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
                 errors.append(f"Types of varying '{s.name}' differ between vertex and fragment "
                               f"shaders ('{v.type}' vs '{s.type}')")
                 continue
-            if (v.invariant or vu.invariant_all) != s.invariant:
+            if es3 and link_es3.varying_errors(v, s):
+                errors += link_es3.varying_errors(v, s)
+                continue
+            if not es3 and (v.invariant or vu.invariant_all) != s.invariant:
                 errors.append(f"Invariance of varying '{s.name}' differs between vertex and "
                               "fragment shaders")
                 continue
@@ -418,7 +430,8 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
                           "not declared in the vertex shader")
             continue
         comps = s.type.components * (s.type.array or 1)
-        slots.append(VaryingSlot(s.name, s.type.name, s.type.array or 1, comps, offset))
+        slots.append(VaryingSlot(s.name, s.type.name, s.type.array or 1, comps, offset,
+                                 flat=s.interpolation == "flat"))
         fs_types[s.name] = s.type
         offset += comps
         pack_items += leaves(s.type)
@@ -435,7 +448,7 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
 
     # 3. uniforms
     for s, _ in fu.globals:
-        if s.storage != "uniform":
+        if s.storage != "uniform" or s.uniform_key:  # (3.00 block members: block_errors)
             continue
         v = vsyms.get(s.name)
         if v is None or v.storage != "uniform":
@@ -464,8 +477,7 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
         samplers = 0
         for s, _ in unit.globals:
             if s.storage == "uniform" and s.used:
-                items += [(t, n) for t, n in leaves(s.type)
-                          if t not in ("sampler2D", "samplerCube")]
+                items += [(t, n) for t, n in leaves(s.type) if not Type(t).is_sampler]
                 samplers += _sampler_count(s.type)
         if not pack_fits(items, lim):
             errors.append(f"Uniforms of the {what} shader do not fit in {lim} vectors (GLSL ES "
@@ -528,9 +540,10 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
     seen: set[str] = set()
     for unit in (vu, fu):
         for s, _ in unit.globals:
-            if s.storage == "uniform" and s.used and s.name not in seen:
-                seen.add(s.name)
-                uslots += uniform_slots(s.name, s.type)
+            key = s.uniform_key or s.name  # 3.00 block members: "Block.member"
+            if s.storage == "uniform" and s.used and key not in seen:
+                seen.add(key)
+                uslots += uniform_slots(key, s.type)
     exe = ProgramExecutable(vu, fu, placed, slots,
                             {s.name: s.type for s, _ in vu.globals}, fs_types)
     return LinkResult(True, "", attributes, uslots, exe)

@@ -56,6 +56,7 @@ from .lexer import (
     LINE_BUMP,
     PP_TOKEN_RE,
     TOKEN_CACHE,
+    TOKEN_CACHE_ES3,
     PPToken,
     classify_all,
     make_token,
@@ -63,6 +64,7 @@ from .lexer import (
     scan_pp_tokens,
     tuples_to_pp_tokens,
 )
+from .lexer_es3 import MAX_IDENTIFIER_LENGTH_ES3
 from .tokens import Diagnostic, PreprocessResult, Token, TokenKind
 
 # WebGL extension name (getExtension) -> GLSL #extension name / macro.
@@ -113,6 +115,9 @@ class _Preprocessor:
     def __init__(self, stage: str, extensions: frozenset[str], max_version: int = 100) -> None:
         self.stage = stage
         self.max_version = max_version  # 300: a WebGL 2 context also takes "#version 300 es"
+        # WebGL 2.0 section 4.1: identifiers of up to 1024 characters, in either version
+        self.ident_limit = MAX_IDENTIFIER_LENGTH_ES3 if max_version >= 300 else \
+            MAX_IDENTIFIER_LENGTH
         self.diags: list[Diagnostic] = []
         self.phys: list[int] = []  # physical line of each diagnostic, for the final ordering
         # (first physical line, line delta, string number) from each #line on, for remapping
@@ -318,7 +323,7 @@ class _Preprocessor:
         self.token_count += count
         macros = self.macros
         delta, string = self.line_delta, self.string
-        cache = TOKEN_CACHE
+        cache = TOKEN_CACHE_ES3 if self.version == 300 else TOKEN_CACHE  # (keywords differ)
         make = make_token
         append = out.append
         for i, (ws, ident, num, op, nl, other) in enumerate(items):
@@ -371,7 +376,8 @@ class _Preprocessor:
         if any(t.kind == "id" and t.text in self.macros for t in toks):
             toks = self.expand(toks)
         new: list[Diagnostic] = []
-        out.extend(classify_all(toks, self.line_delta, self.string, new, self.version == 300))
+        out.extend(classify_all(toks, self.line_delta, self.string, new, self.version == 300,
+                                self.ident_limit))
         for d in new:
             self.report(d.severity, d.line - self.line_delta, d.token, d.message)
         if len(out) > MAX_TOKENS:  # macros expanded the text past the limit
@@ -498,7 +504,7 @@ class _Preprocessor:
             return  # the null directive
         if not self.skipping():
             for t in ln:  # ANGLE's tokenizer: identifiers beyond 256 characters
-                if t.kind == "id" and len(t.text) > MAX_IDENTIFIER_LENGTH:
+                if t.kind == "id" and len(t.text) > self.ident_limit:
                     self.error(t.line, t.text[:32] + "...", "token too long")
                     return
         name_tok = ln[1]
