@@ -412,9 +412,13 @@ class CheckerES3(StatementRules, Checker):
             self.err(e.line, "length", f"'{t}' has no length() (only arrays, vectors and "
                      "matrices)")
             return None
-        # section 5.9: the value is a constant; the base is still evaluated only if it has
-        # side effects (length of a call's result) -- we never evaluate it
-        e.const = np.array([n], dtype=np.int32)
+        # section 5.9: the value is a constant expression; a base with side effects
+        # (``(a = b).length()``, ``f().length()``) is still evaluated (codegen_es3.ex_Length)
+        from .codegen_numpy import has_side_effects
+
+        e.length = n
+        if not has_side_effects(e.base):
+            e.const = np.array([n], dtype=np.int32)
         return INT
 
     def binary(self, e: ast.Binary) -> Type | None:

@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from . import ast
-from .codegen_numpy import Emitter, FunctionGen, has_side_effects, jumps_in
+from .codegen_numpy import Emitter, FunctionGen, has_side_effects, jumps_in, zero_value
 from .types_es3 import SAMPLER_INFO
 from .watchdog import CHECK_EVERY
 
@@ -172,8 +172,10 @@ class ExprES3:
         self.store(root, steps, v)
         return v
 
-    def ex_Length(self: Any, e: ast.Length) -> str:  # always folded by the checker
-        return self.const(e.const)
+    def ex_Length(self: Any, e: ast.Length) -> str:
+        """(Folded by the checker unless the base has side effects, which run here.)"""
+        self.emit(f"_ = {self.ex(e.base)}")
+        return self.const(np.array([e.length], dtype=np.int32))
 
     def ex_UIntLit(self: Any, e: ast.UIntLit) -> str:
         return self.const(e.const)
@@ -206,6 +208,38 @@ class ExprES3:
                 return f"_cv({call}, {kind!r})"
             return call
         return f"_rt3.{sig.runtime}({', '.join(args)})"
+
+    def user_call(self: Any, e: ast.Call) -> str:
+        """As ``Emitter.user_call``, but an ``out``/``inout`` argument's l-value (its index
+        expressions, which may have side effects in 3.00) is evaluated once, in argument
+        order (section 6.1.1), and read from for ``inout``."""
+        f = e.target
+        args = [self.mask]
+        lvs = []
+        for (q, pt, _), a in zip(f.params, e.args, strict=True):
+            if q in ("out", "inout"):
+                root, steps = self.lvalue(a)
+                lvs.append((root, steps))
+                if q == "out":
+                    args.append(self.const(zero_value(pt)))
+                else:
+                    cur = self.t()
+                    self.emit(f"{cur} = {self.lread(root, steps)}")
+                    args.append(cur)
+            else:
+                v = self.ex(a)
+                if has_side_effects(a):  # evaluated now, before later arguments
+                    tmp = self.t()
+                    self.emit(f"{tmp} = {v}")
+                    v = tmp
+                args.append(v)
+        r = self.t("_r")
+        self.emit(f"{r} = {f.uid}({', '.join(args)})")
+        if not lvs:
+            return r
+        for j, (root, steps) in enumerate(lvs):
+            self.store(root, steps, f"{r}[{j + 1}]")
+        return f"{r}[0]"
 
     def modf_call(self: Any, e: ast.Call) -> str:
         """modf(x, out i): the fraction is returned, the whole part stored into ``i``."""

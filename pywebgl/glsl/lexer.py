@@ -86,6 +86,7 @@ OCTAL_RE = re.compile(r"0[0-7]*\Z")
 HEX_RE = re.compile(r"0[xX][0-9a-fA-F]+\Z")
 FLOAT_RE = re.compile(r"(?:[0-9]+\.[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?\Z|[0-9]+[eE][+-]?[0-9]+\Z")
 FLOAT_MAX = struct.unpack("<f", b"\xff\xff\x7f\x7f")[0]
+FLOAT_ROUNDS_TO_INF = 3.4028235677973366e38  # FLOAT_MAX + half an ulp: float32 rounds to inf
 
 
 class PPToken:
@@ -226,6 +227,8 @@ def classify(
                 return es3_tok
         if FLOAT_RE.match(text):
             v = float(text)
+            if es3 and v > FLOAT_MAX:
+                return float_es3(text, v, line, string, diags)
             if v > FLOAT_MAX:
                 diags.append(Diagnostic("WARNING", string, line, text,
                                         "float constant overflow, clamped to the largest float"))
@@ -297,13 +300,20 @@ def classify_es3_number(text: str, line: int, string: int, diags: list[Diagnosti
             return Token(TokenKind.UINT_CONSTANT, text, line, string, 0)
         return None
     if text[-1] in "fF" and not text.lower().startswith("0x") and FLOAT_RE.match(text[:-1]):
-        v = float(text[:-1])
-        if v > FLOAT_MAX:
-            diags.append(Diagnostic("WARNING", string, line, text,
-                                    "float constant overflow, clamped to the largest float"))
-            v = FLOAT_MAX
-        return Token(TokenKind.FLOAT_CONSTANT, text, line, string, v)
+        return float_es3(text, float(text[:-1]), line, string, diags)
     return None
+
+
+def float_es3(text: str, v: float, line: int, string: int, diags: list[Diagnostic]) -> Token:
+    """GLSL ES 3.00.6 section 4.1.4: a value too large for single precision "is converted to
+    positive (negative) infinity" (1.00 clamps, as ANGLE does there)."""
+    if v >= FLOAT_ROUNDS_TO_INF:
+        diags.append(Diagnostic("WARNING", string, line, text,
+                                "float constant overflow, converted to infinity"))
+        v = float("inf")
+    elif v > FLOAT_MAX:
+        v = FLOAT_MAX  # (what single precision rounds it to)
+    return Token(TokenKind.FLOAT_CONSTANT, text, line, string, v)
 
 
 def classify_all(

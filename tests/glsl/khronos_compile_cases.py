@@ -35,7 +35,10 @@ _BOOL = re.compile(r'\b(vShaderSuccess|fShaderSuccess|linkSuccess|render|ignoreR
 _ID = re.compile(r'\b(vShaderId|fShaderId)\s*:\s*["\']([^"\']+)["\']')
 _MSG = re.compile(r'\bpassMsg\s*:\s*(["\'])((?:\\.|(?!\1).)*)\1')
 _UNSUPPORTED = re.compile(r'\b(vShaderSource|fShaderSource|vShaderPrep|fShaderPrep|'
-                          r'vShaderTest|fShaderTest|uniforms|uniformBlocks)\s*:')
+                          r'vShaderTest|fShaderTest|uniforms|uniformBlocks)\s*:'
+                          # an expectation computed by the page's script
+                          r'|\b(vShaderSuccess|fShaderSuccess|linkSuccess|vShaderId|fShaderId)'
+                          r'\s*:(?!\s*(?:true\b|false\b|!0|!1|["\']))')
 
 
 @dataclass(frozen=True)
@@ -48,6 +51,7 @@ class Case:
     vs_success: bool
     fs_success: bool
     link_success: bool
+    sets_uniforms: bool = False  # the page sets uniforms/uniform blocks before rendering
 
     @property
     def id(self) -> str:
@@ -111,6 +115,9 @@ def cases_of_page(path: Path, root: Path, rendering: bool = False) -> list[Case]
         if rendering and re.search(r"\b(vShaderSource|fShaderSource|vShaderPrep|"
                                    r"fShaderPrep|vShaderTest|fShaderTest)\s*:", obj):
             continue
+        if rendering and re.search(r"\b(vShaderSuccess|fShaderSuccess|linkSuccess|vShaderId|"
+                                   r"fShaderId)\s*:(?!\s*(?:true\b|false\b|!0|!1|[\"']))", obj):
+            continue
         flags = {key: val in ("true", "!0") for key, val in _BOOL.findall(obj)}
         if flags.get("ignoreResults") or (
                 bool(flags.get("render") or all_render) != rendering):
@@ -125,7 +132,8 @@ def cases_of_page(path: Path, root: Path, rendering: bool = False) -> list[Case]
         vs, fs, vs_ok, fs_ok = _defaults(vs, fs, vs_ok, fs_ok)
         msg = _MSG.search(obj)
         out.append(Case(page, k, msg.group(2) if msg else "", vs, fs, vs_ok, fs_ok,
-                        flags.get("linkSuccess", False)))
+                        flags.get("linkSuccess", False),
+                        bool(re.search(r"\b(uniforms|uniformBlocks)\s*:", obj))))
     return out
 
 
