@@ -199,6 +199,26 @@ class Sampler(Protocol):
     (same shape) from which the sampler computes lambda (ES 2.0.25 section 3.7.7) — plus
     an optional ``bias`` (n,).  Returns float32 (n, 4) RGBA; an incomplete texture returns
     (0, 0, 0, 1).
+
+    GLSL ES 3.00 (``runtime_es3``) uses the same call for every sampler type, with
+    ``coords`` (n, 3) for 3D textures (s, t, r) and 2D arrays (s, t, layer: the layer
+    unnormalised, the sampler rounds and clamps it, ES 3.0 section 3.8.10), and optional
+    parts a WebGL 2 sampler implements to be exact:
+
+    * ``size(level: int) -> tuple[int, ...]``: (width, height) of a 2D / cube level,
+      (width, height, depth) of a 3D level, (width, height, layers) of a 2D array
+      (textureSize; without it: zeros);
+    * ``fetch(texels: (n, 2|3) int32, level: (n,) int32) -> (n, 4)``: texelFetch, the
+      unfiltered texel (0 outside the level); without it the texel centre is sampled at
+      ``lod=level`` (exact for NEAREST and LINEAR filters);
+    * ``supports_offset = True`` and ``sample(..., offset=(n | 1, 2|3) int32)``: the
+      textureOffset family's texel offset, applied at the selected level (without it the
+      coordinate moves by offset / size(0));
+    * ``supports_compare = True`` and ``sample(..., compare=(n,) float32)``: shadow
+      samplers; the sampler applies TEXTURE_COMPARE_MODE/FUNC and returns the result in
+      channel 0 (without it: ``ref <= texel.r``, i.e. COMPARE_REF_TO_TEXTURE with LEQUAL);
+    * integer textures (isampler*/usampler*): return the texel values (float32 arrays
+      holding integers, or int32/uint32); the kernel converts them to ivec4/uvec4.
     """
 
     def sample(
@@ -255,6 +275,9 @@ class Executable(Protocol):
         uniforms: dict[str, np.ndarray],
         samplers: dict[str, list[Sampler]],
         n: int,
+        # GLSL ES 3.00: {"gl_VertexID": (n,) int32, "gl_InstanceID": (1,) or (n,) int32};
+        # absent ones read 0 (optional: a WebGL 1 caller passes nothing)
+        builtins: dict[str, np.ndarray] | None = None,
     ) -> VertexOutput: ...
 
     def run_fragment(

@@ -298,7 +298,8 @@ class ProgramExecutable:
         return a[:, 0] if size == 1 else a[:, :size]
 
     def run_vertex(self, attributes: dict[int, np.ndarray], uniforms: dict[str, np.ndarray],
-                   samplers: dict[str, list[Sampler]], n: int) -> VertexOutput:
+                   samplers: dict[str, list[Sampler]], n: int,
+                   builtins: dict[str, np.ndarray] | None = None) -> VertexOutput:
         if n <= 0:  # nothing to shade (kernels assume at least one lane)
             return VertexOutput(np.zeros((0, 4), F32),
                                 np.zeros(0, F32) if self.writes_point_size else None,
@@ -315,7 +316,7 @@ class ProgramExecutable:
                 a = np.asarray(a, dtype=F32)
             A[name] = a[:, 0] if size == 1 else a[:, :size]  # (as _attr_value)
         with np.errstate(all="ignore"):
-            out = self.vs_kernel.fn(n, A, uniforms, samplers, {}, {}, False)
+            out = self.vs_kernel.fn(n, A, uniforms, samplers, {}, builtins or {}, False)
         # fresh arrays: the kernel's result may be a view of an input (gl_Position = a)
         pos = out["position"]
         if not _made_by_kernel(pos, (n, 4), A):
