@@ -118,13 +118,19 @@ def _compile(source: str, stage: str, extensions: frozenset[str], key: tuple,
     if sink.errors:
         locate(source, sink.diags)
         return CompiledShader(stage, False, compile_log(sink.diags), version=pp.version)
-    tree, diags = parse_tokens(pp.tokens, pp.version)
+    es3 = pp.version == 300
+    if es3:  # GLSL ES 3.00: the dialect's parser, checker and code generator
+        from .check_es3 import CheckerES3
+        from .codegen_es3 import generate_es3
+        from .parser_es3 import ParserES3
+    tree, diags = parse_tokens(pp.tokens, ParserES3 if es3 else None)
     sink.extend(diags)
     if tree is None or sink.errors:
         locate(source, sink.diags)
         return CompiledShader(stage, False, compile_log(sink.diags))
     sink.line_strings = tree.line_strings
-    unit, checker = check(tree, stage, dict(pp.extensions), sink, extensions, pp.version)
+    unit, checker = check(tree, stage, dict(pp.extensions), sink, extensions,
+                          CheckerES3 if es3 else None)
     attrs, unis, vars_ = checker.interface_info()
     if unit is None or sink.errors:
         return CompiledShader(stage, False, compile_log(sink.diags), attrs, unis, vars_,
@@ -141,7 +147,7 @@ def _compile(source: str, stage: str, extensions: frozenset[str], key: tuple,
         return CompiledShader(stage, False, compile_log(sink.diags), attrs, unis, vars_,
                               version=pp.version)
     try:
-        unit.code = generate(unit)
+        unit.code = generate_es3(unit) if es3 else generate(unit)
     except (SyntaxError, RecursionError, MemoryError):
         # Python's own limits (about 100 indentation levels, 20 nested loops) for the
         # generated source: report them as a resource limit of this implementation

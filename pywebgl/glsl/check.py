@@ -1676,16 +1676,13 @@ def tree_too_deep(tree: ast.TranslationUnit) -> int | None:
 
 
 def check(tree: ast.TranslationUnit, stage: str, extensions: dict[str, str],
-          sink: Sink, enabled: frozenset[str] = frozenset(), version: int = 100
+          sink: Sink, enabled: frozenset[str] = frozenset(), checker_cls: type | None = None
           ) -> tuple[Unit | None, Checker]:
     """``extensions``: the shader's #extension behaviours (GLSL names); ``enabled``: the
-    WebGL extensions enabled on the context (some built-in constants follow them)."""
-    if version == 300:
-        from .check_es3 import CheckerES3
-
-        c: Checker = CheckerES3(stage, extensions, sink, enabled)
-    else:
-        c = Checker(stage, extensions, sink, enabled)
+    WebGL extensions enabled on the context (some built-in constants follow them);
+    ``checker_cls``: ``Checker`` or a dialect's subclass (``check_es3.CheckerES3``)."""
+    checker_cls = checker_cls or Checker
+    c = checker_cls(stage, extensions, sink, enabled)
     unit = c.run(tree)
     return unit, c
 

@@ -373,3 +373,21 @@ class FunctionGenES3(ExprES3, FunctionGen):
                 self.emit(f"{body_mask} = {parts}")
         self.loops.pop()
         self.mask, self.full = saved
+
+
+class _Dialect:
+    """What ``codegen_numpy.generate`` needs to emit a GLSL ES 3.00 kernel."""
+
+    emitter_cls = EmitterES3
+    gen_cls = FunctionGenES3
+    helpers = staticmethod(helpers_es3)
+    frag_outputs_source = staticmethod(frag_outputs_source)
+
+
+ES3 = _Dialect()
+
+
+def generate_es3(unit: Any) -> Any:
+    from .codegen_numpy import generate
+
+    return generate(unit, ES3)

@@ -1324,14 +1324,15 @@ def uniform_loader(sym_type: Type, key: str) -> str:
     return f"_uload(U, {key!r}, {dt!r}, {elem_shape(t)!r}, {t.array!r})"
 
 
-def generate(unit: Any) -> Kernel:
+def generate(unit: Any, dialect: Any = None) -> Kernel:
+    """The kernel of a checked unit.  ``dialect`` (``codegen_es3.ES3`` for GLSL ES 3.00)
+    supplies ``emitter_cls``, ``gen_cls``, ``helpers()`` and ``frag_outputs_source(unit)``."""
     key = unit.source_key
     if key and key in _CACHE:
         return _CACHE[key]
-    es3 = getattr(unit, "version", 100) == 300
-    if es3:
-        from .codegen_es3 import EmitterES3, FunctionGenES3, helpers_es3
-    emitter_cls, gen_cls = (EmitterES3, FunctionGenES3) if es3 else (Emitter, FunctionGen)
+    es3 = dialect is not None
+    emitter_cls = dialect.emitter_cls if es3 else Emitter
+    gen_cls = dialect.gen_cls if es3 else FunctionGen
     pool = ConstPool()
     head = emitter_cls(pool, unit.stage)
     head.ind = 1
@@ -1414,9 +1415,7 @@ def generate(unit: Any) -> Kernel:
         color = "b_gl_FragData[:, 0]" if unit.writes_frag_data else "b_gl_FragColor"
         extra = ""
         if es3:
-            from .codegen_es3 import frag_outputs_source
-
-            color, extra = frag_outputs_source(unit)
+            color, extra = dialect.frag_outputs_source(unit)
         if unit.writes_frag_data and unit.frag_data_size > 1:  # WEBGL_draw_buffers
             extra += ", 'data': b_gl_FragData"
         if unit.writes_frag_depth:
@@ -1425,7 +1424,7 @@ def generate(unit: Any) -> Kernel:
     source = "\n".join(lines) + "\n"
     ns = _helpers()
     if es3:
-        ns.update(helpers_es3())
+        ns.update(dialect.helpers())
     ns.update(pool.values)
     code = compile(source, "<glsl-kernel>", "exec")
     exec(code, ns)  # noqa: S102 - our own generated source

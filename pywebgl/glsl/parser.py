@@ -663,17 +663,12 @@ class Parser:
         raise self.error()
 
 
-def parse_tokens(tokens: list[Token], version: int = 100
+def parse_tokens(tokens: list[Token], parser_cls: type | None = None
                  ) -> tuple[ast.TranslationUnit | None, list[Diagnostic]]:
     """Parse a token stream; returns (tree or None, diagnostics).  The tree's
     ``line_strings`` maps a line to its source-string number where that is not 0.
-    ``version`` 300 parses the GLSL ES 3.00 grammar (``parser_es3``)."""
-    if version == 300:
-        from .parser_es3 import ParserES3
-
-        p: Parser = ParserES3(tokens)
-    else:
-        p = Parser(tokens)
+    ``parser_cls``: ``Parser`` or a dialect's subclass (``parser_es3.ParserES3``)."""
+    p = (parser_cls or Parser)(tokens)
     try:
         tree = p.parse_unit()
     except ParseError as e:
