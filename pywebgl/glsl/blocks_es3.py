@@ -65,8 +65,8 @@ def std140(t: Type, row_major: bool) -> tuple[int, int]:
             offset = _round(offset, a) + s
             align = max(align, a)
         return _round(align, 16), _round(offset, 16)
-    if t.is_matrix:  # rules 5/7: an array of column (row) vectors, stride 16
-        return 16, 16 * t.size
+    if t.is_matrix:  # rules 5/7: an array of C column (R row) vectors, stride 16
+        return 16, 16 * (t.rows if row_major else t.size)
     n = t.size
     return (4 if n == 1 else 8 if n == 2 else 16), 4 * n
 

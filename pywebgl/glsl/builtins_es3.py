@@ -12,7 +12,7 @@ pack/unpack, outerProduct/transpose/determinant/inverse.  ``runtime`` names a fu
 from __future__ import annotations
 
 from .builtins import BUILTIN_FUNCTIONS, FRAGMENT, GEN_TYPES, BuiltinSignature
-from .types_es3 import SAMPLER_INFO
+from .types_es3 import SAMPLER_INFO, mat_name
 
 GEN_I = ("int", "ivec2", "ivec3", "ivec4")
 GEN_U = ("uint", "uvec2", "uvec3", "uvec4")
@@ -70,12 +70,16 @@ def _build() -> dict[str, tuple[BuiltinSignature, ...]]:
     for kind in ("Snorm", "Unorm", "Half"):
         add(f"pack{kind}2x16", ("vec2",), "uint")
         add(f"unpack{kind}2x16", ("uint",), "vec2")
-    # 8.6 matrix functions (square matrices: non-square types are not implemented)
-    for n, m in zip((2, 3, 4), SQUARE, strict=True):
-        add("outerProduct", (f"vec{n}", f"vec{n}"), m)
-        add("transpose", (m,), m)
+    # 8.6 matrix functions; outerProduct(vecR c, vecC r) is matCxR
+    for m in SQUARE:
         add("determinant", (m,), "float")
         add("inverse", (m,), m)
+    for c in (2, 3, 4):
+        for r in (2, 3, 4):
+            m, mt = mat_name(c, r), mat_name(r, c)
+            add("outerProduct", (f"vec{r}", f"vec{c}"), m)
+            add("transpose", (m,), mt)
+            add("matrixCompMult", (m, m), m)
     # 8.7 vector relational functions for uvec
     for u in GEN_U[1:]:
         b = "bvec" + u[-1]

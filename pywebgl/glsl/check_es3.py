@@ -22,7 +22,7 @@ from . import ast
 from .check import RELOPS, Checker, Symbol
 from .check_es3_stmts import StatementRules
 from .types import BOOL, INT, UINT, Type, vec_type
-from .types_es3 import MATRIX_ALIASES, NON_SQUARE, SAMPLER_INFO
+from .types_es3 import MATRIX_ALIASES, SAMPLER_INFO, mat_name
 
 BITWISE = ("&", "|", "^")
 SHIFTS = ("<<", ">>")
@@ -103,10 +103,6 @@ class CheckerES3(StatementRules, Checker):
     def resolve_type(self, spec: ast.TypeSpec) -> Type | None:
         if spec.name in MATRIX_ALIASES and spec.struct is None:
             spec.name = MATRIX_ALIASES[spec.name]
-        if spec.name in NON_SQUARE and spec.struct is None:
-            self.err(spec.line, spec.name, "non-square matrices are not supported by this "
-                     "implementation yet")
-            return None
         return super().resolve_type(spec)
 
     def resolve_return_type(self, spec: ast.TypeSpec) -> Type | None:
@@ -443,6 +439,21 @@ class CheckerES3(StatementRules, Checker):
             self.fold(e)
         return t
 
+    def arith_type(self, op: str, a: Type, b: Type, line: int) -> Type | None:
+        """Section 5.10 with non-square matrices: matCxR * matKxC is matKxR, matCxR * vecC
+        is vecR, vecR * matCxR is vecC; other operators need equal types (or a scalar)."""
+        if op == "*" and a.is_numeric_basic and b.is_numeric_basic and a.kind == b.kind \
+                == "float" and (a.is_matrix or b.is_matrix) and not (a.is_scalar or
+                                                                    b.is_scalar):
+            if a.is_matrix and b.is_matrix and a.size == b.rows:
+                return Type(mat_name(b.size, a.rows))
+            if a.is_matrix and b.is_vector and a.size == b.size:
+                return vec_type("float", a.rows)
+            if a.is_vector and b.is_matrix and a.size == b.rows:
+                return vec_type("float", b.size)
+            return self.bad_operands(op, a, b, line)
+        return super().arith_type(op, a, b, line)
+
     def bad_operands(self, op: str, a: Type, b: Type, line: int) -> None:
         self.err(line, op, f"wrong operand types - no operation '{op}' exists that takes a "
                  f"left-hand operand of type '{a}' and a right operand of type '{b}' (or "
@@ -544,8 +555,8 @@ class CheckerES3(StatementRules, Checker):
             n, rt = bt.array, bt.element()
         elif bt.is_vector:
             n, rt = bt.size, vec_type(bt.kind, 1)
-        elif bt.is_matrix:
-            n, rt = bt.size, vec_type("float", bt.size)
+        elif bt.is_matrix:  # a column: R components of a matCxR
+            n, rt = bt.size, vec_type("float", bt.rows)
         else:
             self.err(e.line, "[", f"'{bt}' cannot be indexed (only arrays, vectors and "
                      "matrices can)")

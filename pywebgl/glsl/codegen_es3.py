@@ -71,6 +71,30 @@ def _arr(*items: Any) -> Any:
     return np.stack([np.broadcast_to(x, (k,) + np.shape(x)[1:]) for x in items], axis=1)
 
 
+def _matr(c: int, r: int, *args: Any) -> np.ndarray:
+    """matCxR constructor (section 5.4.2): a scalar fills the diagonal; a matrix copies its
+    overlapping part into the identity; otherwise components fill column by column."""
+    from .codegen_numpy import _cv, _vec
+
+    if len(args) == 1:
+        a = np.asarray(args[0])
+        k = a.shape[0]
+        if a.ndim == 1:
+            out = np.zeros((k, c, r), dtype=np.float32)
+            d = np.arange(min(c, r))
+            out[:, d, d] = _cv(a, "float")[:, None]
+            return out
+        if a.ndim == 3:
+            out = np.zeros((k, c, r), dtype=np.float32)
+            d = np.arange(min(c, r))
+            out[:, d, d] = 1.0
+            cc, rr = min(c, a.shape[1]), min(r, a.shape[2])
+            out[:, :cc, :rr] = a[:, :cc, :rr]
+            return out
+    flat = _vec("float", c * r, *args)
+    return flat.reshape(flat.shape[0], c, r)
+
+
 def _bits(x: Any) -> np.ndarray:
     """An int/uint varying's bit pattern as float32 (flat varyings are copied, never
     interpolated, so the bits arrive intact)."""
@@ -123,6 +147,7 @@ def helpers_es3() -> dict[str, Any]:
     from . import runtime_es3
 
     return {"_idiv3": _idiv3, "_imod": _imod, "_shl": _shl, "_shr": _shr, "_arr": _arr,
+            "_matr": _matr,
             "_bits": _bits, "_out4": _out4, "_fdata": _fdata, "_rt3": runtime_es3,
             "U32": U32}
 
@@ -184,6 +209,8 @@ class ExprES3:
         t = e.type
         if t is not None and t.is_array:
             return f"_arr({', '.join(self.ex(a) for a in e.args)})"
+        if t is not None and t.is_matrix:
+            return f"_matr({t.size}, {t.rows}, {', '.join(self.ex(a) for a in e.args)})"
         return super().ctor(e)  # type: ignore[misc]
 
     def ex_Call(self: Any, e: ast.Call) -> str:

@@ -584,14 +584,15 @@ def zero_value(t: Type, lead: tuple[int, ...] = ()) -> Any:
     if t.struct is not None:
         return {f: zero_value(ft, dims) for f, ft in t.struct.fields}
     kind, size, mat = t.kind, t.size, t.is_matrix or (t.element().is_matrix)
-    shape: tuple[int, ...] = (size, size) if mat else ((size,) if size > 1 else ())
+    rows = t.element().rows
+    shape: tuple[int, ...] = (size, rows) if mat else ((size,) if size > 1 else ())
     return np.zeros((1,) + dims + shape, dtype=np.bool_ if kind == "bool" else DTYPE[kind])
 
 
 def elem_shape(t: Type) -> tuple[int, ...]:
     e = t.element()
     if e.is_matrix:
-        return (e.size, e.size)
+        return (e.size, e.rows)
     return (e.size,) if e.size > 1 else ()
 
 

@@ -22,6 +22,7 @@ of lanes (vertices or fragments).  Data layout of every GLSL value inside a kern
     float/int/bool scalar  -> shape (n,)        float32 / int32 / bool
     vecN / ivecN / bvecN   -> shape (n, N)
     matC (C columns)       -> shape (n, C, C)   m[:, col, row]  (column major like GLSL)
+    matCxR (GLSL ES 3.00)  -> shape (n, C, R)
 
 Uniform values (stored by the API layer, passed in per draw) use the same layout without the
 lane axis and with a leading array axis: a uniform of type T and array size S (S = 1 for a
@@ -115,6 +116,13 @@ BASIC_TYPES.update({
     "usampler3D": (0x8DD3, (), "int32"),
     "usamplerCube": (0x8DD4, (), "int32"),
     "usampler2DArray": (0x8DD7, (), "int32"),
+    # matCxR: C columns of R rows, m[:, col, row] like the square ones
+    "mat2x3": (0x8B65, (2, 3), "float32"),
+    "mat2x4": (0x8B66, (2, 4), "float32"),
+    "mat3x2": (0x8B67, (3, 2), "float32"),
+    "mat3x4": (0x8B68, (3, 4), "float32"),
+    "mat4x2": (0x8B69, (4, 2), "float32"),
+    "mat4x3": (0x8B6A, (4, 3), "float32"),
 })
 
 

@@ -75,6 +75,8 @@ _PACK = {
     "samplerCube": (1, 1, 6),
     # GLSL ES 3.00 types, packed like their int counterparts
     "uvec4": (4, 1, 2), "uvec3": (3, 1, 4), "uvec2": (2, 1, 5), "uint": (1, 1, 6),
+    "mat2x4": (4, 2, 2), "mat3x4": (4, 3, 2), "mat4x4": (4, 4, 0), "mat2x3": (3, 2, 4),
+    "mat4x3": (3, 4, 4), "mat3x2": (2, 3, 5), "mat4x2": (2, 4, 5),
 }  # fmt: skip
 
 
@@ -280,7 +282,7 @@ class ProgramExecutable:
             t = fs_types[slot.name]
             e = t.element()
             shape: tuple[int, ...] = ((t.array,) if t.array is not None else ())
-            shape += (e.size, e.size) if e.is_matrix else ((e.size,) if e.size > 1 else ())
+            shape += (e.size, e.rows) if e.is_matrix else ((e.size,) if e.size > 1 else ())
             self._fs_slots.append((slot.name, slot.offset, slot.offset + slot.components, shape))
 
     @staticmethod
@@ -292,8 +294,8 @@ class ProgramExecutable:
             return np.asarray(a, dtype=F32)
 
         size = t.size
-        if t.is_matrix:
-            return np.stack([col(loc + k)[:, :size] for k in range(size)], axis=1)
+        if t.is_matrix:  # column k of a matCxR at location + k
+            return np.stack([col(loc + k)[:, :t.rows] for k in range(size)], axis=1)
         a = col(loc)
         return a[:, 0] if size == 1 else a[:, :size]
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .types_es3 import SAMPLER_INFO, UINT_TYPES
+from .types_es3 import MAT_ROWS, MATRIX_TYPES, SAMPLER_INFO, UINT_TYPES
 
 # name -> (scalar kind, vector size or matrix columns, is matrix)
 BASIC: dict[str, tuple[str, int, bool]] = {
@@ -35,6 +35,7 @@ BASIC: dict[str, tuple[str, int, bool]] = {
 }
 # GLSL ES 3.00 (types_es3.py): uint/uvecN and the samplers of section 4.1.7
 BASIC.update(UINT_TYPES)
+BASIC.update(MATRIX_TYPES)  # matCxR: (float, C columns, matrix); rows in MAT_ROWS
 BASIC.update({name: ("sampler", 1, False) for name in SAMPLER_INFO if name not in BASIC})
 
 VEC_NAME = {
@@ -90,6 +91,11 @@ class Type:
         return BASIC[self.name][1] if self.struct is None else 0
 
     @property
+    def rows(self) -> int:
+        """Rows of a matrix (its columns' size: R of a matCxR), else ``size``."""
+        return MAT_ROWS.get(self.name, self.size) if self.struct is None else 0
+
+    @property
     def is_matrix(self) -> bool:
         return self.struct is None and self.array is None and BASIC[self.name][2]
 
@@ -124,7 +130,7 @@ class Type:
         if self.struct is not None:
             return sum(t.components * (t.array or 1) for _, t in self.struct.fields)
         kind, size, mat = BASIC[self.name]
-        return size * size if mat else size
+        return size * MAT_ROWS.get(self.name, size) if mat else size
 
     def element(self) -> Type:
         """The type of one element of an array type."""

@@ -35,10 +35,16 @@ SAMPLER_INFO: dict[str, tuple[str, int, str, bool]] = {
     "usampler2DArray": ("uint", 3, "2DArray", False),
 }
 
-# mat2x2 is mat2 etc. (section 4.1.6); the non-square ones are keywords the checker rejects
-# as not implemented yet.
+# mat2x2 is mat2 etc. (section 4.1.6); matCxR has C columns of R rows
 MATRIX_ALIASES = {"mat2x2": "mat2", "mat3x3": "mat3", "mat4x4": "mat4"}
 NON_SQUARE = frozenset({"mat2x3", "mat2x4", "mat3x2", "mat3x4", "mat4x2", "mat4x3"})
+MATRIX_TYPES: dict[str, tuple[str, int, bool]] = {
+    name: ("float", int(name[3]), True) for name in NON_SQUARE}
+MAT_ROWS = {name: int(name[5]) for name in NON_SQUARE}
+
+
+def mat_name(cols: int, rows: int) -> str:
+    return f"mat{cols}" if cols == rows else f"mat{cols}x{rows}"
 
 BASIC_TYPE_KEYWORDS_ES3 = frozenset(
     "void float int bool vec2 vec3 vec4 ivec2 ivec3 ivec4 bvec2 bvec3 bvec4 mat2 mat3 mat4 "

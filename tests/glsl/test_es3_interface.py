@@ -199,3 +199,12 @@ def test_uniform_blocks_must_match_across_stages() -> None:
     assert link3(vs, fs % "highp").ok
     linked = link3(vs, fs % "mediump")
     assert not linked.ok and "uniform block 'B' differs" in linked.info_log
+
+
+def test_std140_non_square_matrices_take_their_major_vectors() -> None:
+    cs = ok3(HEAD + "uniform B { mat2x3 a; layout(row_major) mat2x3 b; float c; };\n"
+             "void main() { gl_Position = vec4(a[0], c); }\n")
+    (info,) = cs.unit.blocks
+    # column-major: 2 columns of 16 bytes; row-major: 3 rows of 16 bytes
+    assert [(m.name, m.offset) for m in info.members] == [("B.a", 0), ("B.b", 32), ("B.c", 80)]
+    assert info.size == 96

@@ -207,3 +207,21 @@ def test_default_precision_of_3_00() -> None:
 def test_qualifier_order_of_section_4_7() -> None:
     ok3(HEAD + "invariant flat out int a;\nvoid main() { a = 1; }\n")
     errors3(HEAD + "flat invariant out int a;\nvoid main() { a = 1; }\n")
+
+
+def test_non_square_matrices() -> None:
+    r = vs3("", """mat2x3 a = mat2x3(1.0, 2.0, 3.0, 4.0, 5.0, 6.0);
+    mat3x2 b = transpose(a);
+    vec3 v = a * vec2(1.0, 1.0);
+    vec2 w = vec3(1.0, 0.0, 1.0) * a;
+    mat3 c = a * b;
+    mat2 d = b * a;
+    mat4x3 e = mat4x3(a);
+    mat2x3 o = outerProduct(vec3(1.0, 2.0, 3.0), vec2(1.0, 10.0));
+    r = vec4(v.z, w.y, c[2][2], d[1][0] + e[3][2] * 100.0 + float(a.length()) * 1000.0
+             + o[1][2] * 10000.0);""", "vec4")
+    a = np.array([[1.0, 2, 3], [4, 5, 6]]).T  # the 3x2 matrix whose columns were given
+    assert r[0].tolist() == [(a @ [1, 1])[2], (np.array([1, 0, 1]) @ a)[1], (a @ a.T)[2, 2],
+                             (a.T @ a)[0, 1] + 0 + 2000 + 300000]
+    errors3(HEAD + "void main() { mat2x3 a; mat2x3 b = a * a; }\n")
+    errors3(HEAD + "void main() { mat2x3 a; vec3 v = a * vec3(1.0); }\n")
