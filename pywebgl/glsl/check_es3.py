@@ -21,7 +21,7 @@ from pywebgl import limits
 from . import ast
 from .check import RELOPS, Checker, Symbol
 from .check_es3_stmts import StatementRules
-from .types import BOOL, INT, UINT, Type, vec_type
+from .types import BASIC, BOOL, INT, UINT, Type, vec_type
 from .types_es3 import MATRIX_ALIASES, SAMPLER_INFO, mat_name
 
 BITWISE = ("&", "|", "^")
@@ -581,7 +581,37 @@ class CheckerES3(StatementRules, Checker):
         spec = e.type_spec
         if spec is not None and spec.array_size is not None:
             return self.array_constructor(e)
+        if sd is None and spec is not None and spec.struct is None and spec.name not in BASIC:
+            sd = self.scope.lookup_type(spec.name)
+        if sd is not None:
+            return self.struct_constructor(e, sd)
         return super().constructor(e, sd)
+
+    def struct_constructor(self, e: ast.Call, sd: Any) -> Type | None:
+        """Section 5.4.3: one argument per field, of exactly its type (arrays allowed in
+        3.00; samplers still not)."""
+        e.kind = "ctor"
+        t = Type(sd.name, sd)
+        e.target = t
+        argt = [self.expr(a) for a in e.args]
+        if any(a is None for a in argt):
+            return None
+        if len(argt) != len(sd.fields):
+            self.err(e.line, sd.name, "Number of constructor parameters does not match the "
+                     "number of structure fields")
+            return None
+        for (fname, ft), at in zip(sd.fields, argt, strict=True):
+            if ft != at:
+                self.err(e.line, sd.name, f"Structure constructor arguments do not match "
+                         f"structure fields (field '{fname}' is '{ft}', got '{at}')")
+                return None
+        if t.contains_sampler():
+            self.err(e.line, sd.name, "cannot construct a structure containing samplers")
+            return None
+        if all(a.const is not None for a in e.args):
+            e.type = t
+            self.fold(e)
+        return t
 
     def array_constructor(self, e: ast.Call) -> Type | None:
         """Section 5.4.4: ``T[n](e0, ..., e(n-1))``, every argument exactly of type T."""

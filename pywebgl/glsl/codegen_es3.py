@@ -95,6 +95,63 @@ def _matr(c: int, r: int, *args: Any) -> np.ndarray:
     return flat.reshape(flat.shape[0], c, r)
 
 
+def _packv(v: Any) -> np.ndarray:
+    """A struct varying (dict of field values, lane axis first) as float32 columns: the
+    fields in declaration order, integer fields as their bits (they are flat)."""
+    parts = []
+    for x in v.values():
+        if isinstance(x, dict):
+            parts.append(_packv(x))
+            continue
+        x = np.asarray(x)
+        x = x.reshape(x.shape[0], -1)
+        parts.append(_bits(x) if x.dtype != np.float32 else x)
+    k = max(p.shape[0] for p in parts)
+    return np.concatenate([np.broadcast_to(p, (k, p.shape[1])) for p in parts], axis=1)
+
+
+def _unpackv(a: np.ndarray, spec: tuple) -> dict:
+    """The inverse of ``_packv``: ``spec`` is ((field, shape, dtype name | nested spec), ...)."""
+    out: dict[str, Any] = {}
+    col = 0
+    m = a.shape[0]
+    for name, shape, kind in spec:
+        width = int(np.prod(shape)) if not isinstance(kind, tuple) else shape
+        part = np.ascontiguousarray(a[:, col:col + width])
+        col += width
+        if isinstance(kind, tuple):
+            out[name] = _unpackv(part, kind)
+        else:
+            if kind != "float32":
+                part = part.view(np.dtype(kind))
+            out[name] = part.reshape((m,) + tuple(shape))
+    return out
+
+
+def varying_spec(t: Any, lead: tuple[int, ...] = ()) -> tuple:
+    """``_unpackv``'s spec for a struct type: (field, lane shape, dtype name) per basic
+    field, (field, column count, nested spec) per struct field; fields of an array of
+    structs carry its axis first (``lead``), as the kernels store them."""
+    from .codegen_numpy import elem_shape
+
+    lead = lead + ((t.array,) if t.array is not None else ())
+    spec: list[tuple] = []
+    for name, ft in t.struct.fields:
+        if ft.struct is not None:
+            inner = varying_spec(ft, lead)
+            spec.append((name, _spec_width(inner), inner))
+            continue
+        shape = lead + ((ft.array,) if ft.array is not None else ()) + elem_shape(ft)
+        kind = {"float": "float32", "int": "int32", "uint": "uint32", "bool": "int32"}[ft.kind]
+        spec.append((name, shape, kind))
+    return tuple(spec)
+
+
+def _spec_width(spec: tuple) -> int:
+    return sum(shape if isinstance(kind, tuple) else int(np.prod(shape))
+               for _, shape, kind in spec)
+
+
 def _bits(x: Any) -> np.ndarray:
     """An int/uint varying's bit pattern as float32 (flat varyings are copied, never
     interpolated, so the bits arrive intact)."""
@@ -147,7 +204,7 @@ def helpers_es3() -> dict[str, Any]:
     from . import runtime_es3
 
     return {"_idiv3": _idiv3, "_imod": _imod, "_shl": _shl, "_shr": _shr, "_arr": _arr,
-            "_matr": _matr,
+            "_matr": _matr, "_packv": _packv, "_unpackv": _unpackv,
             "_bits": _bits, "_out4": _out4, "_fdata": _fdata, "_rt3": runtime_es3,
             "U32": U32}
 
@@ -409,6 +466,7 @@ class _Dialect:
     gen_cls = FunctionGenES3
     helpers = staticmethod(helpers_es3)
     frag_outputs_source = staticmethod(frag_outputs_source)
+    varying_spec = staticmethod(varying_spec)
 
 
 ES3 = _Dialect()

@@ -1355,14 +1355,18 @@ def generate(unit: Any, dialect: Any = None) -> Kernel:
             writable.append(sym.uid)
         elif st == "varying":
             if unit.stage == "fragment":
-                if sym.used:
+                if sym.used and sym.type.struct is not None:  # GLSL ES 3.00 struct varyings
+                    em(f"{sym.uid} = _unpackv(V[{sym.name!r}], {dialect.varying_spec(sym.type)!r})")
+                elif sym.used:
                     em(f"{sym.uid} = V[{sym.name!r}]" if sym.type.kind == "float" else
                        f"{sym.uid} = V[{sym.name!r}].view(np.{DTYPE[sym.type.kind]})")
             else:
                 em(f"{sym.uid} = {head.const(zero_value(sym.type))}")
                 writable.append(sym.uid)
                 outputs[sym.name] = sym.uid
-                if sym.type.kind != "float":  # flat integer varyings travel as their bits
+                if sym.type.struct is not None:  # 3.00 struct varyings: packed columns
+                    outputs[sym.name] = f"_packv({sym.uid})"
+                elif sym.type.kind != "float":  # flat integer varyings travel as their bits
                     outputs[sym.name] = f"_bits({sym.uid})"
         else:  # plain globals and consts
             if init is not None:

@@ -283,6 +283,8 @@ class ProgramExecutable:
             e = t.element()
             shape: tuple[int, ...] = ((t.array,) if t.array is not None else ())
             shape += (e.size, e.rows) if e.is_matrix else ((e.size,) if e.size > 1 else ())
+            if e.struct is not None:  # GLSL ES 3.00 struct varyings: the packed columns
+                shape = (slot.components,)
             self._fs_slots.append((slot.name, slot.offset, slot.offset + slot.components, shape))
 
     @staticmethod

@@ -208,3 +208,22 @@ def test_std140_non_square_matrices_take_their_major_vectors() -> None:
     # column-major: 2 columns of 16 bytes; row-major: 3 rows of 16 bytes
     assert [(m.name, m.offset) for m in info.members] == [("B.a", 0), ("B.b", 32), ("B.c", 80)]
     assert info.size == 96
+
+
+def test_struct_varyings_travel_packed() -> None:
+    decl = "struct L { vec3 dir; float k[2]; };\nstruct S { L l; mat2 m; int id; };\n"
+    vs = HEAD + decl + ("in float x;\nflat out S s;\nflat out L arr[2];\n"
+                        "void main() { s = S(L(vec3(x, 2.0, 3.0), float[2](4.0, x * 2.0)),"
+                        " mat2(x), int(x) - 7); arr[1] = s.l; gl_Position = vec4(0.0); }\n")
+    fs = FS_HEAD + decl + ("flat in S s;\nflat in L arr[2];\nout vec4 o;\n"
+                           "void main() { o = vec4(s.l.dir.x + s.l.k[1], s.m[1][1],"
+                           " float(s.id), arr[1].k[1] + arr[0].dir.y); }\n")
+    linked = link3(vs, fs)
+    assert linked.ok, linked.info_log
+    exe = linked.executable
+    assert [(v.name, v.components) for v in exe.varyings] == [("s", 10), ("arr", 10)]
+    vout = exe.run_vertex({0: np.array([[1.5, 0, 0, 1], [3.0, 0, 0, 1]], np.float32)},
+                          {}, {}, 2)
+    frag = exe.run_fragment(vout.varyings, np.zeros((2, 4), np.float32), np.ones(2, bool),
+                            None, {}, {}, False)
+    assert np.asarray(frag.color).tolist() == [[4.5, 1.5, -6.0, 3.0], [9.0, 3.0, -4.0, 6.0]]

@@ -29,7 +29,7 @@ if not (ROOT / "conformance2" / "glsl3").is_dir():
 # (directory, max_version, rendering cases?) -> (cases, agreeing) measured
 FLOORS = {
     ("conformance2/glsl3", 300, False): (47, 47),
-    ("conformance2/glsl3", 300, True): (76, 75),
+    ("conformance2/glsl3", 300, True): (76, 76),
     ("conformance/glsl", 100, False): (229, 228),
     ("conformance/glsl", 100, True): (49, 49),
 }
@@ -38,8 +38,6 @@ KNOWN = {
     # Chromium fails this page too (conformance/expectations/chromium-1.0.4.jsonl): ANGLE
     # reserves "__" in identifiers, as GLSL ES 1.00 section 3.8 says
     "conformance/glsl/misc/shader-with-double-underscore.html#0",
-    # struct varyings are not implemented yet
-    "conformance2/glsl3/varying-struct-inline-definition.html#0",
 }
 
 
