@@ -46,6 +46,7 @@ class BlockInfo:
     layout: str  # "std140" | "shared" | "packed"
     size: int
     members: list[BlockMember] = field(default_factory=list)
+    row_major: bool = False  # the block's own matrix layout qualifier (must match too)
 
 
 def _round(x: int, a: int) -> int:
@@ -168,7 +169,7 @@ def declare_block(checker: Any, d: ast.InterfaceBlock) -> None:
             sd.fields.append((decl.name, mt))
             sd.precisions[decl.name] = prec
             majors[decl.name] = major
-    info = BlockInfo(d.block_name, d.instance, None, kind, 0)
+    info = BlockInfo(d.block_name, d.instance, None, kind, 0, row_major=block_major)
     offset = 0
     for fname, ft in sd.fields:
         a, s = std140(ft, majors[fname])
@@ -206,4 +207,4 @@ def blocks_match(a: BlockInfo, b: BlockInfo) -> bool:
     """Section 4.3.7: blocks of one name in both shaders have the same members (names, types,
     precisions, order), layout qualifiers and array size; instance names may differ."""
     return (a.layout == b.layout and a.array_size == b.array_size and a.size == b.size
-            and a.members == b.members)
+            and a.members == b.members and a.row_major == b.row_major)

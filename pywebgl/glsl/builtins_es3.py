@@ -124,9 +124,10 @@ def _textures(add) -> None:  # noqa: ANN001 - the table's add()
         add("textureGrad", (s, coord, grad, grad), ret, "textureGrad")
         if dim != "Cube":
             off = "ivec3" if dim == "3D" else "ivec2"
-            add("textureOffset", (s, coord, off), ret, "textureOffset", needs_quads=True)
-            add("textureOffset", (s, coord, off, "float"), ret, "textureOffset",
-                stages=FRAGMENT, needs_quads=True)
+            if not (shadow and dim == "2DArray"):  # (section 8.8 has no such overload)
+                add("textureOffset", (s, coord, off), ret, "textureOffset", needs_quads=True)
+                add("textureOffset", (s, coord, off, "float"), ret, "textureOffset",
+                    stages=FRAGMENT, needs_quads=True)
             add("textureGradOffset", (s, coord, grad, grad, off), ret, "textureGradOffset")
             if not (shadow and dim == "2DArray"):
                 add("textureLodOffset", (s, coord, "float", off), ret, "textureLodOffset")

@@ -345,7 +345,7 @@ class Checker:
             t = Type(sd.name, sd)
         spec.resolved = t
         if spec.precision is not None:
-            if t.kind not in ("float", "int", "sampler"):
+            if t.kind not in ("float", "int", "uint", "sampler"):  # (uint: GLSL ES 3.00)
                 self.err(spec.line, spec.precision, "precision qualifiers only apply to float, "
                          "int and sampler types")
         return t
@@ -803,7 +803,8 @@ class Checker:
         sig = tuple(str(t) for _, t, _ in params)
         const_params = tuple(bool(p.const) for p in d.params)
         lookup, is_builtin = self.builtin_lookup()
-        if is_builtin(d.name) and lookup(d.name, sig) is not None:
+        if is_builtin(d.name) and (lookup(d.name, sig) is not None or self.version >= 300):
+            # (GLSL ES 3.00 section 6.1: built-in names cannot be overloaded either)
             self.err(d.line, d.name, "built-in functions cannot be redefined")
             return
         existing = self.globals_scope.names.get(d.name)
@@ -835,7 +836,7 @@ class Checker:
                 if d.body is None:
                     # ANGLE (ESSL 1.00): a second prototype of the same signature is an error
                     # (a prototype after the definition is not)
-                    if f.has_prototype:
+                    if f.has_prototype and self.version < 300:
                         self.err(d.line, "function", "duplicate function prototype "
                                  "declarations are not allowed")
                     f.has_prototype = True

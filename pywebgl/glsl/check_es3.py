@@ -127,6 +127,15 @@ class CheckerES3(StatementRules, Checker):
         else:
             super().external(d)
 
+    def var_decl(self, d: ast.VarDecl, is_global: bool) -> None:
+        size = d.type_spec.array_size
+        if not d.declarators and isinstance(size, ast.IntLit) and size.value == -1:
+            # ``int[];``: an unsized array type needs a declarator with an initializer
+            self.err(d.line, d.type_spec.name, "implicitly sized array type without a "
+                     "variable name")
+            return
+        super().var_decl(d, is_global)
+
     def decl_qualifiers_ok(self, d: ast.VarDecl, base: Type, is_global: bool) -> bool:
         q = d.qualifier
         words = d.qualifier_words
@@ -169,6 +178,15 @@ class CheckerES3(StatementRules, Checker):
                                                             el.is_matrix):
                 self.err(d.line, "out", "fragment shader outputs cannot be structures or "
                          "matrices")
+                return False
+            arrayed = base.is_array or any(x.array_size is not None for x in d.declarators)
+            if varying_in and (base.struct is not None and arrayed or el.struct is not None
+                               and any(ft.struct is not None or ft.is_array
+                                       for _, ft in el.struct.fields)):
+                # sections 4.3.4 and 4.3.6: no arrays of structures, no structures holding
+                # arrays or structures
+                self.err(d.line, q, "vertex outputs and fragment inputs cannot be arrays of "
+                         "structures or structures containing arrays or structures")
                 return False
             if varying_in and (el.kind in ("int", "uint") or el.contains(
                     lambda t: t.kind in ("int", "uint"))) and d.interpolation != "flat":

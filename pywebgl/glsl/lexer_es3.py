@@ -39,7 +39,8 @@ RESERVED_ES3: frozenset[str] = frozenset(
     isampler1D isampler1DArray usampler1D usampler1DArray sampler2DRect sampler2DRectShadow
     isampler2DRect usampler2DRect samplerBuffer isamplerBuffer usamplerBuffer sampler2DMS
     isampler2DMS usampler2DMS sampler2DMSArray isampler2DMSArray usampler2DMSArray trait
-    sizeof cast namespace using
+    sizeof cast namespace using image1DShadow image2DShadow image1DArrayShadow
+    image2DArrayShadow
     """.split()
 ) | {"samplerExternalOES"}
 

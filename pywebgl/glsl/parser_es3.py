@@ -94,6 +94,9 @@ class ParserES3(Parser):
             return ast.LayoutDefault(start.line, qualifier, layout)
         if (qualifier in ("uniform", "in", "out") and self.tok.kind is TokenKind.IDENTIFIER
                 and self.is_op("{", self.peek())):
+            extra = [w for w in words if w not in ("layout", qualifier)]
+            if extra:
+                raise self.error(start, f"'{extra[0]}' is not allowed on an interface block")
             return self.parse_block_decl(start, qualifier, layout, global_scope)
         if self.tok.kind is TokenKind.KEYWORD and self.tok.text in PARAM_QUALIFIERS - {"in",
                                                                                      "out"}:
