@@ -18,7 +18,9 @@ import textwrap
 from dataclasses import dataclass
 from pathlib import Path
 
-_VALUE = re.compile(r"^\s*(input|output|uniform)\s+(\w+)(?:\s*\[\s*\d*\s*\])?\s+([\w.]+)")
+_VALUE = re.compile(r"^\s*(input|output|uniform)\s+(?:(?:lowp|mediump|highp)\s+)?(\w+)"
+                    r"(?:\s*\[\s*\d*\s*\])?\s+([\w.]+)\s*(?:=\s*(.*))?$", re.S)
+_NUMBER = re.compile(r"true|false|[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 _FLOAT_OF = {"int": "float", "uint": "float", "bool": "float", "ivec": "vec", "uvec": "vec",
              "bvec": "vec"}
 
@@ -29,6 +31,18 @@ class DeqpCase:
     expect: str
     vs: str
     fs: str
+    # (storage, type, name, per-value component lists) of the case's value block
+    values: tuple = ()
+
+
+def _parse_values(text: str) -> list[list[float]]:
+    """``[ a | b ]`` or one value: each value's numbers (true/false as 1/0)."""
+    text = text.strip()
+    items = text[1:-1].split("|") if text.startswith("[") else [text]
+    return [[1.0 if n == "true" else 0.0 if n == "false" else float(n)
+             for n in _NUMBER.findall(re.sub(r"\b[a-z]+[234](?:x[234])?\s*\(", "(",
+                                                 re.sub(r"(\d)[uU]\b", r"\1", it)))]
+            for it in items]
 
 
 def _float_type(t: str) -> str:
@@ -221,20 +235,23 @@ def _case(name: str, body: str, cid: str) -> list[DeqpCase]:
                for kind, src in _SOURCE.findall(body)}
     head = _SOURCE.sub("", body)  # (shader text may contain "values" and braces)
     vb = re.search(r"^\s*values\s*\{([^}]*)\}", head, re.M)
+    data = []
     for item in (vb.group(1) if vb else "").split(";"):
         m = _VALUE.match(item)
         if m:
             values.append((m.group(1), m.group(2), m.group(3)))
+            data.append((m.group(1), m.group(2), m.group(3),
+                         _parse_values(m.group(4)) if m.group(4) else []))
     exp = expect.group(1) if expect else "pass"
     if "both" in sources:
         src = sources["both"]
         vs1, fs1 = _vertex_case(src, values, ver_text)
         vs2, fs2 = _fragment_case(src, values, ver_text)
-        return [DeqpCase(cid + ".vertex", exp, vs1, fs1),
-                DeqpCase(cid + ".fragment", exp, vs2, fs2)]
+        return [DeqpCase(cid + ".vertex", exp, vs1, fs1, tuple(data)),
+                DeqpCase(cid + ".fragment", exp, vs2, fs2, tuple(data))]
     if "vertex" in sources and "fragment" in sources:
         vs, fs = _only(sources["vertex"], sources["fragment"], values)
-        return [DeqpCase(cid, exp, vs, fs)]
+        return [DeqpCase(cid, exp, vs, fs, tuple(data))]
     return []
 
 
@@ -262,3 +279,92 @@ def judge(case: DeqpCase) -> tuple[bool, str]:
     if case.expect == "compile_or_link_fail":
         return not linked, "linked"
     return False, f"unknown expectation {case.expect}"
+
+
+# --------------------------------------------------------------- running the values --
+
+_SHAPES = {"float": (), "int": (), "uint": (), "bool": ()}
+_DTYPES = {"float": "float32", "int": "int32", "uint": "uint32", "bool": "int32"}
+
+
+def _glsl_shape(t: str) -> tuple[int, ...] | None:
+    from pywebgl.glsl.types import BASIC, Type
+
+    if t not in BASIC or Type(t).is_sampler:
+        return None
+    tt = Type(t)
+    if tt.is_matrix:
+        return (tt.size, tt.rows)
+    return (tt.size,) if tt.size > 1 else ()
+
+
+def _value(t: str, nums: list[float]):  # noqa: ANN202 - a typed NumPy value, lane axis first
+    import numpy as np
+
+    from pywebgl.glsl.types import Type
+
+    shape = _glsl_shape(t)
+    count = int(np.prod(shape)) if shape else 1
+    tt = Type(t)
+    if len(nums) == 1 and count > 1:
+        if tt.is_matrix:
+            m = np.zeros(shape)
+            for k in range(min(shape)):
+                m[k, k] = nums[0]
+            flat = m
+        else:
+            flat = np.full(shape, nums[0])
+    else:
+        flat = np.array(nums[:count], dtype=np.float64).reshape(shape)
+    return flat.astype(_DTYPES[tt.kind])
+
+
+def runnable(case: DeqpCase) -> bool:
+    return (case.expect == "pass" and bool(case.values) and
+            all(_glsl_shape(t) is not None and "." not in n and v for _, t, n, v in case.values))
+
+
+def run_values(case: DeqpCase) -> tuple[bool, str]:
+    """Run the case once per value index as dEQP draws it: inputs as attributes, outputs
+    compared against ``ref_`` uniforms by the generated shader, which writes
+    (RES, RES, RES, 1); every index must give RES true."""
+    import numpy as np
+
+    from pywebgl.glsl import compile_shader, link_program
+
+    v = compile_shader(case.vs, "vertex", max_version=300)
+    f = compile_shader(case.fs, "fragment", max_version=300)
+    linked = link_program(v, f, {})
+    if not linked.ok:
+        return False, "did not link"
+    exe = linked.executable
+    locs = {a.name: a.location for a in linked.attributes}
+    count = max(len(vals) for s, _, _, vals in case.values if s != "uniform") \
+        if any(s != "uniform" for s, _, _, _ in case.values) else 1
+    for i in range(count):
+        attrs = {}
+        uniforms = {}
+        for storage, t, name, vals in case.values:
+            val = _value(t, vals[min(i, len(vals) - 1)])
+            if storage == "input":
+                for key in (name, "a_" + name):
+                    if key in locs:
+                        cols = val.reshape(val.shape[0], -1) if val.ndim == 2 else \
+                            val.reshape(1, -1)
+                        for c in range(cols.shape[0]):
+                            a = np.array([[0, 0, 0, 1]], np.float32)
+                            a[0, : cols.shape[1]] = cols[c]
+                            attrs[locs[key] + c] = a
+            elif storage == "output":
+                uniforms["ref_" + name] = val[None]
+            else:
+                uniforms[name] = val[None]
+        if "dEQP_Position" in locs:
+            attrs[locs["dEQP_Position"]] = np.array([[0, 0, 0, 1]], np.float32)
+        out = exe.run_vertex(attrs, uniforms, {}, 1)
+        frag = exe.run_fragment(out.varyings, np.zeros((1, 4), np.float32), np.ones(1, bool),
+                                None, uniforms, {}, False)
+        color = np.asarray(frag.color)[0]
+        if not (color[:3] > 0.5).all():
+            return False, f"value {i}: the comparison failed ({color.tolist()})"
+    return True, ""

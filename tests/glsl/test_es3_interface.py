@@ -211,19 +211,30 @@ def test_std140_non_square_matrices_take_their_major_vectors() -> None:
 
 
 def test_struct_varyings_travel_packed() -> None:
-    decl = "struct L { vec3 dir; float k[2]; };\nstruct S { L l; mat2 m; int id; };\n"
-    vs = HEAD + decl + ("in float x;\nflat out S s;\nflat out L arr[2];\n"
-                        "void main() { s = S(L(vec3(x, 2.0, 3.0), float[2](4.0, x * 2.0)),"
-                        " mat2(x), int(x) - 7); arr[1] = s.l; gl_Position = vec4(0.0); }\n")
-    fs = FS_HEAD + decl + ("flat in S s;\nflat in L arr[2];\nout vec4 o;\n"
-                           "void main() { o = vec4(s.l.dir.x + s.l.k[1], s.m[1][1],"
-                           " float(s.id), arr[1].k[1] + arr[0].dir.y); }\n")
+    decl = "struct S { vec3 dir; mat2 m; int id; uvec2 u; };\n"
+    vs = HEAD + decl + ("in float x;\nflat out S s;\n"
+                        "void main() { s = S(vec3(x, 2.0, 3.0), mat2(x), int(x) - 7,"
+                        " uvec2(0xFFFFFFFFu, 5u)); gl_Position = vec4(0.0); }\n")
+    fs = FS_HEAD + decl + ("flat in S s;\nout vec4 o;\n"
+                           "void main() { o = vec4(s.dir.x + s.dir.z, s.m[1][1], float(s.id),"
+                           " float(s.u.x == 0xFFFFFFFFu && s.u.y == 5u)); }\n")
     linked = link3(vs, fs)
     assert linked.ok, linked.info_log
     exe = linked.executable
-    assert [(v.name, v.components) for v in exe.varyings] == [("s", 10), ("arr", 10)]
+    assert [(v.name, v.components, v.flat) for v in exe.varyings] == [("s", 10, True)]
     vout = exe.run_vertex({0: np.array([[1.5, 0, 0, 1], [3.0, 0, 0, 1]], np.float32)},
                           {}, {}, 2)
     frag = exe.run_fragment(vout.varyings, np.zeros((2, 4), np.float32), np.ones(2, bool),
                             None, {}, {}, False)
-    assert np.asarray(frag.color).tolist() == [[4.5, 1.5, -6.0, 3.0], [9.0, 3.0, -4.0, 6.0]]
+    assert np.asarray(frag.color).tolist() == [[4.5, 1.5, -6.0, 1.0], [6.0, 3.0, -4.0, 1.0]]
+
+
+@pytest.mark.parametrize("decl", [
+    "struct S { float k[2]; };\nout S s;",
+    "struct T { float f; };\nstruct S { T t; };\nout S s;",
+    "struct S { float f; };\nout S s[2];",
+])
+def test_struct_varyings_hold_no_arrays_or_structs(decl: str) -> None:
+    # sections 4.3.4 / 4.3.6 (dEQP linkage.varying.rules.invalid_type_*)
+    assert "cannot be arrays of structures" in errors3(
+        HEAD + decl + "\nvoid main() { gl_Position = vec4(0.0); }\n")
