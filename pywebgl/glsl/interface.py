@@ -276,6 +276,9 @@ class Executable(Protocol):
     # (WEBGL_draw_buffers; default 1) and whether it writes gl_FragDepthEXT (default False)
     # frag_outputs: int
     # writes_frag_depth: bool
+    # GLSL ES 3.00: which of "gl_VertexID" / "gl_InstanceID" the vertex shader reads (default
+    # ()); the pipeline passes them as run_vertex(..., builtins=...)
+    # vertex_builtins: tuple[str, ...]
 
     def run_vertex(
         self,

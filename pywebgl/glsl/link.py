@@ -274,6 +274,9 @@ class ProgramExecutable:
         self.may_discard = bool(fs_unit.may_discard)
         self.frag_outputs = int(fs_unit.frag_outputs)  # WEBGL_draw_buffers
         self.writes_frag_depth = bool(fs_unit.writes_frag_depth)  # EXT_frag_depth
+        # GLSL ES 3.00: the vertex built-ins run_vertex(builtins=...) must supply
+        self.vertex_builtins = tuple(sorted({"gl_VertexID", "gl_InstanceID"}
+                                            & set(vs_unit.builtins_used)))
         self._attr_plan = [(name, loc, t.size, bool(t.is_matrix)) for name, t, loc in attrs]
         self._attr_types = {name: t for name, t, _ in attrs}
         # (name, first column, end column, per-lane shape) of each fragment-shader varying

@@ -238,3 +238,22 @@ def test_struct_varyings_hold_no_arrays_or_structs(decl: str) -> None:
     # sections 4.3.4 / 4.3.6 (dEQP linkage.varying.rules.invalid_type_*)
     assert "cannot be arrays of structures" in errors3(
         HEAD + decl + "\nvoid main() { gl_Position = vec4(0.0); }\n")
+
+
+def test_the_pipeline_supplies_vertex_and_instance_ids() -> None:
+    from types import SimpleNamespace
+
+    from pywebgl.pipeline.vertex_stage import shade_vertices
+
+    vs = HEAD + ("flat out ivec2 ids;\n"
+                 "void main() { ids = ivec2(gl_VertexID, gl_InstanceID); gl_Position = vec4(0); }\n")
+    fs = FS_HEAD + "flat in ivec2 ids;\nout vec4 o;\nvoid main() { o = vec4(ids, 0, 1); }\n"
+    linked = link3(vs, fs)
+    assert linked.executable.vertex_builtins == ("gl_InstanceID", "gl_VertexID")
+    for indices, expect_ids in ((None, [2, 3, 4]), (np.array([7, 5, 7, 9]), [5, 7, 9])):
+        call = SimpleNamespace(count=3 if indices is None else 4, first=2, indices=indices,
+                               instance_count=2, attributes={}, executable=linked.executable,
+                               uniforms={}, draw_id=0)
+        batch = shade_vertices(call, {})
+        got = np.ascontiguousarray(batch.varyings).view(np.int32)
+        assert got.tolist() == [[v, i] for i in (0, 1) for v in expect_ids]
