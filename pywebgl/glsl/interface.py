@@ -32,7 +32,9 @@ them against lane arrays.
 
 Attributes arrive as float32 arrays of shape (n, 4) per location (the pipeline's vertex fetch
 expands size 1-3 arrays with the spec's (0, 0, 0, 1) defaults); a matC attribute occupies C
-consecutive locations, column c at location+c.
+consecutive locations, column c at location+c.  A GLSL ES 3.00 int/uint input may arrive as
+an int32/uint32 (n, 4) array instead (vertexAttribIPointer data: exact beyond 2**24); float32
+values are converted (truncated) to the input's type.
 
 Varyings travel packed: one float32 array (n, V) where V = ``sum(v.components for v in
 varyings)``; ``VaryingSlot.offset`` says where each starts (a mat3 varying is 9 floats,

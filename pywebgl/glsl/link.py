@@ -319,6 +319,9 @@ class ProgramExecutable:
             a = attributes.get(loc)
             if a is None:
                 a = np.broadcast_to(_GENERIC_DEFAULT, (n, 4))
+            elif isinstance(a, np.ndarray) and a.dtype.kind in "iu" and \
+                    self._attr_types[name].kind in ("int", "uint"):
+                pass  # GLSL ES 3.00 integer inputs (vertexAttribI*): values kept exact
             elif not (isinstance(a, np.ndarray) and a.dtype == F32):
                 a = np.asarray(a, dtype=F32)
             A[name] = a[:, 0] if size == 1 else a[:, :size]  # (as _attr_value)

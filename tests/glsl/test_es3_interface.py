@@ -257,3 +257,20 @@ def test_the_pipeline_supplies_vertex_and_instance_ids() -> None:
         batch = shade_vertices(call, {})
         got = np.ascontiguousarray(batch.varyings).view(np.int32)
         assert got.tolist() == [[v, i] for i in (0, 1) for v in expect_ids]
+
+
+def test_integer_inputs_keep_exact_integer_attribute_values() -> None:
+    vs = HEAD + ("in ivec2 i;\nin uint u;\nflat out ivec2 oi;\nflat out uint ou;\n"
+                 "void main() { oi = i; ou = u; gl_Position = vec4(0.0); }\n")
+    fs = FS_HEAD + ("flat in ivec2 oi;\nflat in uint ou;\nout vec4 o;\n"
+                    "void main() { o = vec4(float(oi.x == 16777217), float(ou == 4000000001u),"
+                    " float(oi.y), 1.0); }\n")
+    linked = link3(vs, fs, {"i": 0, "u": 1})
+    assert linked.ok, linked.info_log
+    exe = linked.executable
+    attrs = {0: np.array([[16777217, -3, 0, 1]], np.int32),
+             1: np.array([[4000000001, 0, 0, 1]], np.uint32)}
+    vout = exe.run_vertex(attrs, {}, {}, 1)
+    frag = exe.run_fragment(vout.varyings, np.zeros((1, 4), np.float32), np.ones(1, bool),
+                            None, {}, {}, False)
+    assert np.asarray(frag.color).tolist() == [[1.0, 1.0, -3.0, 1.0]]
