@@ -314,3 +314,7 @@ class LinkResult:
     attributes: list[ActiveAttribute] = field(default_factory=list)
     uniforms: list[UniformSlot] = field(default_factory=list)
     executable: Executable | None = None
+    # GLSL ES 3.00 uniform blocks of the program (``blocks_es3.BlockInfo``: name, size,
+    # members with std140 offsets/strides), vertex shader's first, each name once; their
+    # members' values go in ``uniforms`` under the GL names ("Block.member")
+    uniform_blocks: list = field(default_factory=list)

@@ -557,4 +557,8 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
                 uslots += uniform_slots(key, s.type)
     exe = ProgramExecutable(vu, fu, placed, slots,
                             {s.name: s.type for s, _ in vu.globals}, fs_types)
-    return LinkResult(True, "", attributes, uslots, exe)
+    blocks = {}
+    for unit in (vu, fu):
+        for b in getattr(unit, "blocks", []):
+            blocks.setdefault(b.name, b)
+    return LinkResult(True, "", attributes, uslots, exe, list(blocks.values()))

@@ -274,3 +274,14 @@ def test_integer_inputs_keep_exact_integer_attribute_values() -> None:
     frag = exe.run_fragment(vout.varyings, np.zeros((1, 4), np.float32), np.ones(1, bool),
                             None, {}, {}, False)
     assert np.asarray(frag.color).tolist() == [[1.0, 1.0, -3.0, 1.0]]
+
+
+def test_the_link_result_lists_the_programs_uniform_blocks() -> None:
+    vs = HEAD + "uniform A { vec4 a; };\nuniform B { float b[3]; };\n" \
+        "void main() { gl_Position = a + vec4(b[2]); }\n"
+    fs = FS_HEAD + "uniform B { float b[3]; };\nout vec4 o;\nvoid main() { o = vec4(b[0]); }\n"
+    linked = link3(vs, fs)
+    assert linked.ok, linked.info_log
+    assert [(b.name, b.size) for b in linked.uniform_blocks] == [("A", 16), ("B", 48)]
+    assert [(m.name, m.offset, m.array_stride) for m in linked.uniform_blocks[1].members] == \
+        [("B.b[0]", 0, 16)]
