@@ -267,6 +267,10 @@ def choose(numpy_exe: Any, vs_unit: Any, fs_unit: Any) -> Any:
         return numpy_exe
     from .codegen_numba import Decline, generate
 
+    if getattr(fs_unit, "version", 100) == 300:
+        # the scalar generator knows GLSL ES 1.00's types and built-ins only
+        return CompiledExecutable(numpy_exe, None, "fragment shader on NumPy: GLSL ES 3.00 is "
+                                  "not compiled yet")
     try:
         program = generate(fs_unit)
     except Decline as e:

@@ -78,6 +78,9 @@ class Symbol:
     loop_index: bool = False
     is_global: bool = False
     readonly_param: bool = False  # const in
+    interpolation: str = "smooth"  # GLSL ES 3.00 varyings: 'smooth' | 'flat'
+    location: int | None = None  # GLSL ES 3.00 layout(location = N)
+    uniform_key: str = ""  # GLSL ES 3.00 uniform block members: "Block.member"
 
 
 @dataclass(eq=False)
@@ -135,6 +138,9 @@ class Unit:
     code: Any = None  # codegen product (set lazily)
     invariant_builtins: frozenset = frozenset()  # e.g. {"gl_Position"} (section 4.6.1)
     invariant_all: bool = False  # "#pragma STDGL invariant(all)" in a vertex shader (4.6.1)
+    version: int = 100  # 300: GLSL ES 3.00 (check_es3.py)
+    frag_outputs_es3: list = field(default_factory=list)  # 3.00 fragment ``out`` Symbols
+    blocks: list = field(default_factory=list)  # 3.00 uniform blocks (blocks_es3.BlockInfo)
 
 
 class Scope:
@@ -177,6 +183,8 @@ class _Abort(Exception):
 
 
 class Checker:
+    version = 100  # the GLSL ES version checked (check_es3.CheckerES3: 300)
+
     def __init__(self, stage: str, extensions: dict[str, str], sink: Sink,
                  enabled: frozenset[str] = frozenset()) -> None:
         self.context_extensions = enabled
@@ -215,6 +223,11 @@ class Checker:
     def pop(self) -> None:
         assert self.scope.parent is not None
         self.scope = self.scope.parent
+
+    def builtin_lookup(self):  # noqa: ANN201 - (lookup, is_builtin) of the built-in table
+        from .builtins import is_builtin, lookup
+
+        return lookup, is_builtin
 
     def ext_on(self, glsl_name: str) -> bool:
         """Whether ``#extension glsl_name`` enabled it (enable, require or warn)."""
@@ -332,7 +345,7 @@ class Checker:
             t = Type(sd.name, sd)
         spec.resolved = t
         if spec.precision is not None:
-            if t.kind not in ("float", "int", "sampler"):
+            if t.kind not in ("float", "int", "uint", "sampler"):  # (uint: GLSL ES 3.00)
                 self.err(spec.line, spec.precision, "precision qualifiers only apply to float, "
                          "int and sampler types")
         return t
@@ -739,12 +752,15 @@ class Checker:
         return True
 
     # -- functions -----------------------------------------------------------------------
+    def resolve_return_type(self, spec: ast.TypeSpec) -> Type | None:
+        return self.resolve_type(spec)
+
     def function(self, d: ast.FunctionDecl) -> None:
-        ret = self.resolve_type(d.return_spec)
+        ret = self.resolve_return_type(d.return_spec)
         if ret is None:
             return
         self.check_name(d.name, d.line)
-        if ret.contains_array():
+        if ret.contains_array() and self.version < 300:
             self.err(d.line, d.name, "functions cannot return arrays")
         if ret.contains_sampler():
             self.err(d.line, d.name, "functions cannot return samplers")
@@ -786,9 +802,9 @@ class Checker:
                 self.err(d.line, "main", "main function cannot return a value")
         sig = tuple(str(t) for _, t, _ in params)
         const_params = tuple(bool(p.const) for p in d.params)
-        from .builtins import is_builtin, lookup
-
-        if is_builtin(d.name) and lookup(d.name, sig) is not None:
+        lookup, is_builtin = self.builtin_lookup()
+        if is_builtin(d.name) and (lookup(d.name, sig) is not None or self.version >= 300):
+            # (GLSL ES 3.00 section 6.1: built-in names cannot be overloaded either)
             self.err(d.line, d.name, "built-in functions cannot be redefined")
             return
         existing = self.globals_scope.names.get(d.name)
@@ -820,7 +836,7 @@ class Checker:
                 if d.body is None:
                     # ANGLE (ESSL 1.00): a second prototype of the same signature is an error
                     # (a prototype after the definition is not)
-                    if f.has_prototype:
+                    if f.has_prototype and self.version < 300:
                         self.err(d.line, "function", "duplicate function prototype "
                                  "declarations are not allowed")
                     f.has_prototype = True
@@ -1469,8 +1485,7 @@ class Checker:
             for f in s:
                 if f.signature() == sig:
                     return self.user_call(e, f)
-        from .builtins import is_builtin, lookup
-
+        lookup, is_builtin = self.builtin_lookup()
         b = lookup(e.name, sig)
         if b is not None:
             return self.builtin_call(e, b, argt)
@@ -1662,10 +1677,13 @@ def tree_too_deep(tree: ast.TranslationUnit) -> int | None:
 
 
 def check(tree: ast.TranslationUnit, stage: str, extensions: dict[str, str],
-          sink: Sink, enabled: frozenset[str] = frozenset()) -> tuple[Unit | None, Checker]:
+          sink: Sink, enabled: frozenset[str] = frozenset(), checker_cls: type | None = None
+          ) -> tuple[Unit | None, Checker]:
     """``extensions``: the shader's #extension behaviours (GLSL names); ``enabled``: the
-    WebGL extensions enabled on the context (some built-in constants follow them)."""
-    c = Checker(stage, extensions, sink, enabled)
+    WebGL extensions enabled on the context (some built-in constants follow them);
+    ``checker_cls``: ``Checker`` or a dialect's subclass (``check_es3.CheckerES3``)."""
+    checker_cls = checker_cls or Checker
+    c = checker_cls(stage, extensions, sink, enabled)
     unit = c.run(tree)
     return unit, c
 

@@ -22,6 +22,7 @@ of lanes (vertices or fragments).  Data layout of every GLSL value inside a kern
     float/int/bool scalar  -> shape (n,)        float32 / int32 / bool
     vecN / ivecN / bvecN   -> shape (n, N)
     matC (C columns)       -> shape (n, C, C)   m[:, col, row]  (column major like GLSL)
+    matCxR (GLSL ES 3.00)  -> shape (n, C, R)
 
 Uniform values (stored by the API layer, passed in per draw) use the same layout without the
 lane axis and with a leading array axis: a uniform of type T and array size S (S = 1 for a
@@ -31,7 +32,9 @@ them against lane arrays.
 
 Attributes arrive as float32 arrays of shape (n, 4) per location (the pipeline's vertex fetch
 expands size 1-3 arrays with the spec's (0, 0, 0, 1) defaults); a matC attribute occupies C
-consecutive locations, column c at location+c.
+consecutive locations, column c at location+c.  A GLSL ES 3.00 int/uint input may arrive as
+an int32/uint32 (n, 4) array instead (vertexAttribIPointer data: exact beyond 2**24); float32
+values are converted (truncated) to the input's type.
 
 Varyings travel packed: one float32 array (n, V) where V = ``sum(v.components for v in
 varyings)``; ``VaryingSlot.offset`` says where each starts (a mat3 varying is 9 floats,
@@ -96,6 +99,33 @@ BASIC_TYPES: dict[str, tuple[int, tuple[int, ...], str]] = {
     "sampler2D": (GL_SAMPLER_2D, (), "int32"),
     "samplerCube": (GL_SAMPLER_CUBE, (), "int32"),
 }
+# GLSL ES 3.00 (WebGL 2.0 IDL values): uint values are uint32 arrays, samplers int32 units.
+BASIC_TYPES.update({
+    "uint": (0x1405, (), "uint32"),
+    "uvec2": (0x8DC6, (2,), "uint32"),
+    "uvec3": (0x8DC7, (3,), "uint32"),
+    "uvec4": (0x8DC8, (4,), "uint32"),
+    "sampler3D": (0x8B5F, (), "int32"),
+    "sampler2DShadow": (0x8B62, (), "int32"),
+    "sampler2DArray": (0x8DC1, (), "int32"),
+    "sampler2DArrayShadow": (0x8DC4, (), "int32"),
+    "samplerCubeShadow": (0x8DC5, (), "int32"),
+    "isampler2D": (0x8DCA, (), "int32"),
+    "isampler3D": (0x8DCB, (), "int32"),
+    "isamplerCube": (0x8DCC, (), "int32"),
+    "isampler2DArray": (0x8DCF, (), "int32"),
+    "usampler2D": (0x8DD2, (), "int32"),
+    "usampler3D": (0x8DD3, (), "int32"),
+    "usamplerCube": (0x8DD4, (), "int32"),
+    "usampler2DArray": (0x8DD7, (), "int32"),
+    # matCxR: C columns of R rows, m[:, col, row] like the square ones
+    "mat2x3": (0x8B65, (2, 3), "float32"),
+    "mat2x4": (0x8B66, (2, 4), "float32"),
+    "mat3x2": (0x8B67, (3, 2), "float32"),
+    "mat3x4": (0x8B68, (3, 4), "float32"),
+    "mat4x2": (0x8B69, (4, 2), "float32"),
+    "mat4x3": (0x8B6A, (4, 3), "float32"),
+})
 
 
 @dataclass(frozen=True)
@@ -122,6 +152,7 @@ class CompiledShader:
     varyings: list[VariableInfo] = field(default_factory=list)
     # Opaque to the API layer: the checked, typed program the linker consumes.
     unit: object | None = None
+    version: int = 100  # GLSL ES version that compiled: 100, or 300 for "#version 300 es"
 
 
 @dataclass(frozen=True)
@@ -162,6 +193,11 @@ class VaryingSlot:
     array_size: int
     components: int  # floats this varying takes in the packed block
     offset: int  # first column in the packed (n, V) block
+    # GLSL ES 3.00 ``flat``: not interpolated, every fragment of a primitive takes the
+    # provoking vertex's value (the last vertex, ES 3.0 section 2.18) -- and int/uint
+    # varyings travel as their bit patterns in these float32 columns, so the rasterizer
+    # must copy them, never compute with them
+    flat: bool = False
 
 
 class Sampler(Protocol):
@@ -173,6 +209,26 @@ class Sampler(Protocol):
     (same shape) from which the sampler computes lambda (ES 2.0.25 section 3.7.7) — plus
     an optional ``bias`` (n,).  Returns float32 (n, 4) RGBA; an incomplete texture returns
     (0, 0, 0, 1).
+
+    GLSL ES 3.00 (``runtime_es3``) uses the same call for every sampler type, with
+    ``coords`` (n, 3) for 3D textures (s, t, r) and 2D arrays (s, t, layer: the layer
+    unnormalised, the sampler rounds and clamps it, ES 3.0 section 3.8.10), and optional
+    parts a WebGL 2 sampler implements to be exact:
+
+    * ``size(level: int) -> tuple[int, ...]``: (width, height) of a 2D / cube level,
+      (width, height, depth) of a 3D level, (width, height, layers) of a 2D array
+      (textureSize; without it: zeros);
+    * ``fetch(texels: (n, 2|3) int32, level: (n,) int32) -> (n, 4)``: texelFetch, the
+      unfiltered texel (0 outside the level); without it the texel centre is sampled at
+      ``lod=level`` (exact for NEAREST and LINEAR filters);
+    * ``supports_offset = True`` and ``sample(..., offset=(n | 1, 2|3) int32)``: the
+      textureOffset family's texel offset, applied at the selected level (without it the
+      coordinate moves by offset / size(0));
+    * ``supports_compare = True`` and ``sample(..., compare=(n,) float32)``: shadow
+      samplers; the sampler applies TEXTURE_COMPARE_MODE/FUNC and returns the result in
+      channel 0 (without it: ``ref <= texel.r``, i.e. COMPARE_REF_TO_TEXTURE with LEQUAL);
+    * integer textures (isampler*/usampler*): return the texel values (float32 arrays
+      holding integers, or int32/uint32); the kernel converts them to ivec4/uvec4.
     """
 
     def sample(
@@ -224,6 +280,9 @@ class Executable(Protocol):
     # writes_frag_depth: bool
     # and which back end runs each stage (``glsl/backend.py``): backend: dict[str, str]
     # ({"vertex": "numpy", "fragment": "compiled"}), backend_reason: str
+    # GLSL ES 3.00: which of "gl_VertexID" / "gl_InstanceID" the vertex shader reads (default
+    # ()); the pipeline passes them as run_vertex(..., builtins=...)
+    # vertex_builtins: tuple[str, ...]
 
     def run_vertex(
         self,
@@ -231,6 +290,9 @@ class Executable(Protocol):
         uniforms: dict[str, np.ndarray],
         samplers: dict[str, list[Sampler]],
         n: int,
+        # GLSL ES 3.00: {"gl_VertexID": (n,) int32, "gl_InstanceID": (1,) or (n,) int32};
+        # absent ones read 0 (optional: a WebGL 1 caller passes nothing)
+        builtins: dict[str, np.ndarray] | None = None,
     ) -> VertexOutput: ...
 
     def run_fragment(
@@ -254,3 +316,7 @@ class LinkResult:
     attributes: list[ActiveAttribute] = field(default_factory=list)
     uniforms: list[UniformSlot] = field(default_factory=list)
     executable: Executable | None = None
+    # GLSL ES 3.00 uniform blocks of the program (``blocks_es3.BlockInfo``: name, size,
+    # members with std140 offsets/strides), vertex shader's first, each name once; their
+    # members' values go in ``uniforms`` under the GL names ("Block.member")
+    uniform_blocks: list = field(default_factory=list)

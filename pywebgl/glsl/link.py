@@ -46,6 +46,7 @@ import numpy as np
 
 from pywebgl import limits
 
+from . import link_es3
 from .backend import choose as choose_backend
 from .diagnostics import link_log
 from .interface import (
@@ -73,6 +74,10 @@ _PACK = {
     "bvec3": (3, 1, 4), "vec2": (2, 1, 5), "ivec2": (2, 1, 5), "bvec2": (2, 1, 5),
     "float": (1, 1, 6), "int": (1, 1, 6), "bool": (1, 1, 6), "sampler2D": (1, 1, 6),
     "samplerCube": (1, 1, 6),
+    # GLSL ES 3.00 types, packed like their int counterparts
+    "uvec4": (4, 1, 2), "uvec3": (3, 1, 4), "uvec2": (2, 1, 5), "uint": (1, 1, 6),
+    "mat2x4": (4, 2, 2), "mat3x4": (4, 3, 2), "mat4x4": (4, 4, 0), "mat2x3": (3, 2, 4),
+    "mat4x3": (3, 4, 4), "mat3x2": (2, 3, 5), "mat4x2": (2, 4, 5),
 }  # fmt: skip
 
 
@@ -197,7 +202,7 @@ def uniform_slots(name: str, t: Type) -> list[UniformSlot]:
 
 
 def _sampler_count(t: Type) -> int:
-    return sum(n for tn, n in leaves(t) if tn in ("sampler2D", "samplerCube"))
+    return sum(n for tn, n in leaves(t) if Type(tn).is_sampler)
 
 
 # ------------------------------------------------------------------------ executable --
@@ -270,6 +275,9 @@ class ProgramExecutable:
         self.may_discard = bool(fs_unit.may_discard)
         self.frag_outputs = int(fs_unit.frag_outputs)  # WEBGL_draw_buffers
         self.writes_frag_depth = bool(fs_unit.writes_frag_depth)  # EXT_frag_depth
+        # GLSL ES 3.00: the vertex built-ins run_vertex(builtins=...) must supply
+        self.vertex_builtins = tuple(sorted({"gl_VertexID", "gl_InstanceID"}
+                                            & set(vs_unit.builtins_used)))
         self._attr_plan = [(name, loc, t.size, bool(t.is_matrix)) for name, t, loc in attrs]
         self._attr_types = {name: t for name, t, _ in attrs}
         # (name, first column, end column, per-lane shape) of each fragment-shader varying
@@ -278,7 +286,9 @@ class ProgramExecutable:
             t = fs_types[slot.name]
             e = t.element()
             shape: tuple[int, ...] = ((t.array,) if t.array is not None else ())
-            shape += (e.size, e.size) if e.is_matrix else ((e.size,) if e.size > 1 else ())
+            shape += (e.size, e.rows) if e.is_matrix else ((e.size,) if e.size > 1 else ())
+            if e.struct is not None:  # GLSL ES 3.00 struct varyings: the packed columns
+                shape = (slot.components,)
             self._fs_slots.append((slot.name, slot.offset, slot.offset + slot.components, shape))
 
     @staticmethod
@@ -290,13 +300,14 @@ class ProgramExecutable:
             return np.asarray(a, dtype=F32)
 
         size = t.size
-        if t.is_matrix:
-            return np.stack([col(loc + k)[:, :size] for k in range(size)], axis=1)
+        if t.is_matrix:  # column k of a matCxR at location + k
+            return np.stack([col(loc + k)[:, :t.rows] for k in range(size)], axis=1)
         a = col(loc)
         return a[:, 0] if size == 1 else a[:, :size]
 
     def run_vertex(self, attributes: dict[int, np.ndarray], uniforms: dict[str, np.ndarray],
-                   samplers: dict[str, list[Sampler]], n: int) -> VertexOutput:
+                   samplers: dict[str, list[Sampler]], n: int,
+                   builtins: dict[str, np.ndarray] | None = None) -> VertexOutput:
         if n <= 0:  # nothing to shade (kernels assume at least one lane)
             return VertexOutput(np.zeros((0, 4), F32),
                                 np.zeros(0, F32) if self.writes_point_size else None,
@@ -309,11 +320,14 @@ class ProgramExecutable:
             a = attributes.get(loc)
             if a is None:
                 a = np.broadcast_to(_GENERIC_DEFAULT, (n, 4))
+            elif isinstance(a, np.ndarray) and a.dtype.kind in "iu" and \
+                    self._attr_types[name].kind in ("int", "uint"):
+                pass  # GLSL ES 3.00 integer inputs (vertexAttribI*): values kept exact
             elif not (isinstance(a, np.ndarray) and a.dtype == F32):
                 a = np.asarray(a, dtype=F32)
             A[name] = a[:, 0] if size == 1 else a[:, :size]  # (as _attr_value)
         with np.errstate(all="ignore"):
-            out = self.vs_kernel.fn(n, A, uniforms, samplers, {}, {}, False)
+            out = self.vs_kernel.fn(n, A, uniforms, samplers, {}, builtins or {}, False)
         # fresh arrays: the kernel's result may be a view of an input (gl_Position = a)
         pos = out["position"]
         if not _made_by_kernel(pos, (n, 4), A):
@@ -391,6 +405,12 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
         return LinkResult(False, link_log(errors))
     vu, fu = vs.unit, fs.unit
     vsyms = {s.name: s for s, _ in vu.globals}
+    es3 = 300 in (getattr(vu, "version", 100), getattr(fu, "version", 100))
+    if es3:  # GLSL ES 3.00 rules (link_es3.py)
+        errors += link_es3.version_errors(vu, fu) + link_es3.block_errors(vu, fu)
+        if errors:
+            return LinkResult(False, link_log(errors))
+        bindings = link_es3.attribute_bindings(vu, bindings)
 
     # 2. varyings
     slots: list[VaryingSlot] = []
@@ -410,7 +430,10 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
                 errors.append(f"Types of varying '{s.name}' differ between vertex and fragment "
                               f"shaders ('{v.type}' vs '{s.type}')")
                 continue
-            if (v.invariant or vu.invariant_all) != s.invariant:
+            if es3 and link_es3.varying_errors(v, s):
+                errors += link_es3.varying_errors(v, s)
+                continue
+            if not es3 and (v.invariant or vu.invariant_all) != s.invariant:
                 errors.append(f"Invariance of varying '{s.name}' differs between vertex and "
                               "fragment shaders")
                 continue
@@ -419,7 +442,8 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
                           "not declared in the vertex shader")
             continue
         comps = s.type.components * (s.type.array or 1)
-        slots.append(VaryingSlot(s.name, s.type.name, s.type.array or 1, comps, offset))
+        slots.append(VaryingSlot(s.name, s.type.name, s.type.array or 1, comps, offset,
+                                 flat=s.interpolation == "flat"))
         fs_types[s.name] = s.type
         offset += comps
         pack_items += leaves(s.type)
@@ -436,7 +460,7 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
 
     # 3. uniforms
     for s, _ in fu.globals:
-        if s.storage != "uniform":
+        if s.storage != "uniform" or s.uniform_key:  # (3.00 block members: block_errors)
             continue
         v = vsyms.get(s.name)
         if v is None or v.storage != "uniform":
@@ -465,8 +489,7 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
         samplers = 0
         for s, _ in unit.globals:
             if s.storage == "uniform" and s.used:
-                items += [(t, n) for t, n in leaves(s.type)
-                          if t not in ("sampler2D", "samplerCube")]
+                items += [(t, n) for t, n in leaves(s.type) if not Type(t).is_sampler]
                 samplers += _sampler_count(s.type)
         if not pack_fits(items, lim):
             errors.append(f"Uniforms of the {what} shader do not fit in {lim} vectors (GLSL ES "
@@ -529,10 +552,15 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
     seen: set[str] = set()
     for unit in (vu, fu):
         for s, _ in unit.globals:
-            if s.storage == "uniform" and s.used and s.name not in seen:
-                seen.add(s.name)
-                uslots += uniform_slots(s.name, s.type)
+            key = s.uniform_key or s.name  # 3.00 block members: "Block.member"
+            if s.storage == "uniform" and s.used and key not in seen:
+                seen.add(key)
+                uslots += uniform_slots(key, s.type)
     exe = choose_backend(ProgramExecutable(vu, fu, placed, slots,
                                            {s.name: s.type for s, _ in vu.globals}, fs_types),
                          vu, fu)
-    return LinkResult(True, "", attributes, uslots, exe)
+    blocks = {}
+    for unit in (vu, fu):
+        for b in getattr(unit, "blocks", []):
+            blocks.setdefault(b.name, b)
+    return LinkResult(True, "", attributes, uslots, exe, list(blocks.values()))

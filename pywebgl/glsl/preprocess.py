@@ -56,6 +56,7 @@ from .lexer import (
     LINE_BUMP,
     PP_TOKEN_RE,
     TOKEN_CACHE,
+    TOKEN_CACHE_ES3,
     PPToken,
     classify_all,
     make_token,
@@ -63,6 +64,7 @@ from .lexer import (
     scan_pp_tokens,
     tuples_to_pp_tokens,
 )
+from .lexer_es3 import MAX_IDENTIFIER_LENGTH_ES3
 from .tokens import Diagnostic, PreprocessResult, Token, TokenKind
 
 # WebGL extension name (getExtension) -> GLSL #extension name / macro.
@@ -110,8 +112,12 @@ class _Abort(Exception):
 
 
 class _Preprocessor:
-    def __init__(self, stage: str, extensions: frozenset[str]) -> None:
+    def __init__(self, stage: str, extensions: frozenset[str], max_version: int = 100) -> None:
         self.stage = stage
+        self.max_version = max_version  # 300: a WebGL 2 context also takes "#version 300 es"
+        # WebGL 2.0 section 4.1: identifiers of up to 1024 characters, in either version
+        self.ident_limit = MAX_IDENTIFIER_LENGTH_ES3 if max_version >= 300 else \
+            MAX_IDENTIFIER_LENGTH
         self.diags: list[Diagnostic] = []
         self.phys: list[int] = []  # physical line of each diagnostic, for the final ordering
         # (first physical line, line delta, string number) from each #line on, for remapping
@@ -317,7 +323,7 @@ class _Preprocessor:
         self.token_count += count
         macros = self.macros
         delta, string = self.line_delta, self.string
-        cache = TOKEN_CACHE
+        cache = TOKEN_CACHE_ES3 if self.version == 300 else TOKEN_CACHE  # (keywords differ)
         make = make_token
         append = out.append
         for i, (ws, ident, num, op, nl, other) in enumerate(items):
@@ -370,7 +376,8 @@ class _Preprocessor:
         if any(t.kind == "id" and t.text in self.macros for t in toks):
             toks = self.expand(toks)
         new: list[Diagnostic] = []
-        out.extend(classify_all(toks, self.line_delta, self.string, new))
+        out.extend(classify_all(toks, self.line_delta, self.string, new, self.version == 300,
+                                self.ident_limit))
         for d in new:
             self.report(d.severity, d.line - self.line_delta, d.token, d.message)
         if len(out) > MAX_TOKENS:  # macros expanded the text past the limit
@@ -497,7 +504,7 @@ class _Preprocessor:
             return  # the null directive
         if not self.skipping():
             for t in ln:  # ANGLE's tokenizer: identifiers beyond 256 characters
-                if t.kind == "id" and len(t.text) > MAX_IDENTIFIER_LENGTH:
+                if t.kind == "id" and len(t.text) > self.ident_limit:
                     self.error(t.line, t.text[:32] + "...", "token too long")
                     return
         name_tok = ln[1]
@@ -526,9 +533,29 @@ class _Preprocessor:
             self.error(line, "version", "invalid #version directive")
             return
         value, _ = parse_int_literal(args[0].text)
+        if value == 300 and self.max_version >= 300:
+            # GLSL ES 3.00.6 section 3.4: "#version 300 es"; the profile is required.  As in
+            # ANGLE (conformance2/glsl3/misplaced-version-directive) it must be on the first
+            # line: not even a comment or a newline before it
+            if name_tok.line != 1:
+                self.error(line, "version", "#version 300 es must be on the first line")
+                return
+            if len(args) < 2 or args[1].text != "es":
+                self.error(line, args[0].text, "versions above 100 require the 'es' profile")
+                return
+            if len(args) > 2:
+                self.error(args[2].line, args[2].text, "unexpected token after #version 300 es")
+                return
+            self.version = 300
+            self.macros["__VERSION__"] = _Macro("__VERSION__", None, [PPToken("num", "300", 0)],
+                                                predefined=True)
+            return
         if value != 100:
+            accepted = "100 and 300" if self.max_version >= 300 else "100"
+            webgl = "WebGL 2.0" if self.max_version >= 300 else "WebGL 1.0"
             self.error(line, args[0].text,
-                       f"version number {args[0].text} not supported (WebGL 1.0 accepts 100)")
+                       f"version number {args[0].text} not supported ({webgl} accepts "
+                       f"{accepted})")
             return
         if len(args) > 1:
             self.error(args[1].line, args[1].text, "unexpected token after #version 100")
@@ -969,11 +996,12 @@ class _ExprEval:
 
 
 def preprocess(
-    source: str, stage: str, extensions: frozenset[str] = frozenset()
+    source: str, stage: str, extensions: frozenset[str] = frozenset(), max_version: int = 100
 ) -> PreprocessResult:
-    """Preprocess one GLSL ES 1.00 shader; never raises.  ``stage`` is "vertex" or "fragment";
-    ``extensions`` are the WebGL extension names enabled on the context."""
-    pp = _Preprocessor(stage, frozenset(extensions))
+    """Preprocess one GLSL ES shader; never raises.  ``stage`` is "vertex" or "fragment";
+    ``extensions`` are the WebGL extension names enabled on the context; ``max_version``
+    300 accepts ``#version 300 es`` (WebGL 2), which the result's ``version`` reports."""
+    pp = _Preprocessor(stage, frozenset(extensions), max_version)
     # Hundreds of thousands of small acyclic objects: the cyclic GC would rescan the growing
     # heap again and again (more than half the run time on a 1 MB source), so pause it.
     gc_was_enabled = gc.isenabled()
