@@ -1,4 +1,5 @@
-"""The WebGL 1.0 API layer: ``Canvas``, ``WebGLRenderingContext``, the object types, state,
+"""The WebGL API layer: ``Canvas``, ``WebGLRenderingContext``, ``WebGL2RenderingContext``,
+the object types, state,
 validation and GL errors.  It executes nothing itself: validated work goes to a
 ``pywebgl.renderer.Renderer`` (see ``context.py``)."""
 
@@ -6,6 +7,7 @@ from __future__ import annotations
 
 from pywebgl.webgl.canvas import Canvas
 from pywebgl.webgl.context import WebGLRenderingContext
+from pywebgl.webgl.context_webgl2 import WebGL2RenderingContext
 from pywebgl.webgl.errors import WebGLDebugError
 from pywebgl.webgl.image_bitmap import ImageBitmap
 from pywebgl.webgl.objects import (
@@ -32,6 +34,7 @@ __all__ = [
     "WebGLProgram",
     "WebGLRenderbuffer",
     "WebGLRenderingContext",
+    "WebGL2RenderingContext",
     "WebGLShader",
     "WebGLShaderPrecisionFormat",
     "WebGLTexture",

@@ -14,6 +14,8 @@ from pywebgl.webgl.objects import WebGLBuffer
 
 
 class BufferAPI:
+    _BUFFER_TARGETS = V.BUFFER_TARGETS  # a WebGL 2 context has more (api_webgl2_buffers.py)
+
     # -- buffers ------------------------------------------------------------------------------
     def _bound_buffer(self: Any, target: int) -> WebGLBuffer | None:
         if target == E.ARRAY_BUFFER:
@@ -22,7 +24,7 @@ class BufferAPI:
 
     def bindBuffer(self: Any, target: int, buffer: WebGLBuffer | None) -> None:
         t = V.to_int(target, "target")
-        if t not in V.BUFFER_TARGETS:
+        if t not in self._BUFFER_TARGETS:
             self._error(E.INVALID_ENUM, "bindBuffer: target")
             return
         if buffer is not None:
@@ -53,7 +55,7 @@ class BufferAPI:
             if data is None:
                 raise TypeError("bufferData: data must be a size or a BufferSource")
             size = int(data.size)
-        if t not in V.BUFFER_TARGETS:
+        if t not in self._BUFFER_TARGETS:
             self._error(E.INVALID_ENUM, "bufferData: target")
             return
         if u not in V.BUFFER_USAGES:
@@ -88,7 +90,7 @@ class BufferAPI:
         raw = V.buffer_bytes(data)
         if raw is None:
             raise TypeError("bufferSubData: data must be a BufferSource")
-        if t not in V.BUFFER_TARGETS:
+        if t not in self._BUFFER_TARGETS:
             self._error(E.INVALID_ENUM, "bufferSubData: target")
             return
         buf = self._bound_buffer(t)
@@ -102,7 +104,7 @@ class BufferAPI:
 
     def getBufferParameter(self: Any, target: int, pname: int) -> Any:
         t, p = V.to_int(target), V.to_int(pname)
-        if t not in V.BUFFER_TARGETS or p not in (E.BUFFER_SIZE, E.BUFFER_USAGE):
+        if t not in self._BUFFER_TARGETS or p not in (E.BUFFER_SIZE, E.BUFFER_USAGE):
             self._error(E.INVALID_ENUM, "getBufferParameter: target/pname")
             return None
         buf = self._bound_buffer(t)

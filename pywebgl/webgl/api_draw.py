@@ -64,7 +64,7 @@ def texture_snapshot(
         levels.append(chain)
     base = tex._faces[0].get(0) if tex._faces else None
     storage = "rgba8" if base is None else TF.storage_kind(base.internal_format, base.type)
-    complete = V.texture_complete(tex)
+    complete = V.texture_complete(tex, npot_ok=getattr(ctx, "_context_kind", "") == "webgl2")
     ext = TF.LINEAR_EXTENSIONS.get(base.type) if base is not None else None
     if complete and storage == "float" and ext is not None:  # compressed float: filterable
         linear = tex._mag_filter == E.LINEAR or tex._min_filter not in (
@@ -389,10 +389,16 @@ class DrawAPI:
                     return None
                 key = (unit, slot.gl_type)
                 if key not in cache:
-                    cache[key] = texture_snapshot(tex, slot.gl_type, self)
+                    cache[key] = texture_snapshot(self._sampled_texture(tex, unit),
+                                                  slot.gl_type, self)
                 snaps.append(cache[key])
             out[slot.base_name] = snaps
         return out
+
+    def _sampled_texture(self: Any, tex: WebGLTexture | None, unit: int) -> Any:
+        """The texture a unit samples with its filter and wrap parameters (a WebGL 2
+        context's sampler objects override them: samplers.py)."""
+        return tex
 
     def _submit_draw(
         self: Any, prepared: tuple, mode: int, count: int, *, first: int,

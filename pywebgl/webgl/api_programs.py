@@ -84,7 +84,7 @@ class ProgramAPI:
         try:
             compile_shader, _ = _compiler()
             result = compile_shader(
-                shader._source, stage, extensions=frozenset(self._enabled_extensions)
+                shader._source, stage, extensions=self._shader_extensions()
             )
         except Exception as exc:  # noqa: BLE001 - compileShader never raises
             result = CompiledShader(stage, False, f"ERROR: internal compiler error: {exc}\n")

@@ -1,7 +1,9 @@
 """``Canvas``: the stand-in for an HTML canvas element that owns one WebGL context.
 
-* ``getContext("webgl" | "experimental-webgl", attributes)`` creates the context on first
-  call and returns the same object afterwards (None for any other context name).
+* ``getContext("webgl" | "experimental-webgl" | "webgl2", attributes)`` creates the context
+  on first call and returns the same object afterwards; None for any other context name, and
+  for a name of the other kind once one exists (HTML "canvas context mode": a canvas with a
+  WebGL 1 context gives null for "webgl2", and the other way round).
 * Setting ``width``/``height`` resizes the drawing buffer and resets it to its initial
   values (colour 0, depth 1, stencil 0), as the HTML spec's canvas does; the viewport is left
   alone (WebGL 1.0 section 2.3).
@@ -46,7 +48,8 @@ if TYPE_CHECKING:  # pragma: no cover
 
     from pywebgl.webgl.context import WebGLRenderingContext
 
-CONTEXT_NAMES = ("webgl", "experimental-webgl")
+# context id -> the kind of context it makes ("webgl": WebGL 1.0, "webgl2": WebGL 2.0)
+CONTEXT_NAMES = {"webgl": "webgl", "experimental-webgl": "webgl", "webgl2": "webgl2"}
 
 
 class Canvas(EventTarget):
@@ -56,6 +59,7 @@ class Canvas(EventTarget):
         self._width = _dimension(width, 300)
         self._height = _dimension(height, 150)
         self._context: WebGLRenderingContext | None = None
+        self._context_kind: str | None = None  # "webgl" or "webgl2" once a context exists
         self._displayed: np.ndarray | None = None  # last presented frame, bottom-up RGBA
         self._dirty = False  # rendered into since the last present()
 
@@ -81,11 +85,16 @@ class Canvas(EventTarget):
     def getContext(
         self, context_id: str, attributes: Any = None, *, renderer: Any = None
     ) -> WebGLRenderingContext | None:
-        """Return this canvas's WebGL context (created on the first call)."""
-        if context_id not in CONTEXT_NAMES:
+        """Return this canvas's WebGL context (created on the first call); None for an
+        unknown id or one of the other kind than the context the canvas has."""
+        kind = CONTEXT_NAMES.get(context_id) if isinstance(context_id, str) else None
+        if kind is None:
             return None
         if self._context is None:
-            self._context = create_context(self, attributes, renderer=renderer)
+            self._context = create_context(self, attributes, renderer=renderer, kind=kind)
+            self._context_kind = kind
+        elif self._context_kind != kind:
+            return None
         return self._context
 
     def _reset_buffer(self) -> None:

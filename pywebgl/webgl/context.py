@@ -106,6 +106,11 @@ class WebGLRenderingContext(
 ):
     """A WebGL 1.0 context.  Usually obtained with ``Canvas.getContext("webgl")``."""
 
+    _context_kind = "webgl"  # the Canvas.getContext kind and extension registry it uses
+    # WebGL 1 extensions whose API rules are core on this kind of context (WebGL 2 fills it
+    # in): always in ``_enabled_extensions``, never seen by the GLSL compiler
+    _core_extensions: frozenset[str] = frozenset()
+
     def __init__(
         self,
         canvas: Any = None,
@@ -117,6 +122,7 @@ class WebGLRenderingContext(
         if canvas is None:
             canvas = Canvas()
             canvas._context = self
+            canvas._context_kind = self._context_kind
         self._canvas = canvas
         self._attributes = ContextAttributes.from_any(attributes)
         self._renderer_impl: Renderer | None = renderer
@@ -126,7 +132,7 @@ class WebGLRenderingContext(
         self._next_id = 1
         self._draw_counter = 0
         self._active_locs_cache: tuple | None = None  # (LinkResult, its attribute locations)
-        self._enabled_extensions: set[str] = set()
+        self._enabled_extensions: set[str] = set(self._core_extensions)
         self._extension_objects: dict[str, object] = {}
         self._objects: weakref.WeakSet = weakref.WeakSet()  # invalidated on loss
         self._init_state()
@@ -260,14 +266,14 @@ class WebGLRenderingContext(
         return False  # a lost context has another class (context_loss.py)
 
     def getSupportedExtensions(self) -> list[str]:
-        return extension_names()
+        return extension_names(self._context_kind)
 
     def getExtension(self, name: str) -> object | None:
         """Enable and return an extension object (names are ASCII case-insensitive; the same
         object on every call, WebGL 1.0 section 5.14.14); None for a name not offered."""
         if not isinstance(name, str):
             raise TypeError("extension name must be a string")
-        ext = lookup(name)
+        ext = lookup(name, self._context_kind)
         if ext is None:
             return None
         obj = self._extension_objects.get(ext.name)
@@ -280,6 +286,11 @@ class WebGLRenderingContext(
         """True once ``getExtension(name)`` was called on this context (and not forgotten by
         a restore): the check every API rule an extension adds goes through."""
         return name in self._enabled_extensions
+
+    def _shader_extensions(self) -> frozenset[str]:
+        """The extensions a shader compiled now may use (``#extension``, ``GL_*`` macros):
+        the enabled ones, without those this kind of context has in core."""
+        return frozenset(self._enabled_extensions - self._core_extensions)
 
     def finish(self) -> None:
         """Complete all deferred rendering (ES 2.0.25 section 5.1)."""

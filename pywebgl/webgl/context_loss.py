@@ -100,6 +100,15 @@ LOST_RESULTS: dict[str, Any] = {
     "isRenderbuffer": False,
     "isShader": False,
     "isTexture": False,
+    # WebGL 2.0 section 5.15 as it extends the list
+    "isQuery": False,
+    "isSampler": False,
+    "isSync": False,
+    "isTransformFeedback": False,
+    "isVertexArray": False,
+    "getFragDataLocation": -1,
+    "clientWaitSync": 0x911D,  # WAIT_FAILED
+    "getUniformBlockIndex": 0xFFFFFFFF,  # INVALID_INDEX
 }
 
 COMPLETION_STATUS_KHR = 0x91B1
@@ -111,6 +120,26 @@ _CREATES: dict[str, type] = {
     "createRenderbuffer": WebGLRenderbuffer,
     "createTexture": WebGLTexture,
 }
+
+
+def _webgl2_creates() -> dict[str, Callable[[int], Any]]:
+    from pywebgl.webgl.objects_webgl2 import (
+        WebGLQuery,
+        WebGLSampler,
+        WebGLTransformFeedback,
+        WebGLVertexArrayObject,
+    )
+    from pywebgl.webgl.state import VertexArrayState
+
+    return {
+        "createQuery": lambda oid: WebGLQuery(None, oid),
+        "createSampler": lambda oid: WebGLSampler(None, oid),
+        "createTransformFeedback": lambda oid: WebGLTransformFeedback(None, oid, []),
+        "createVertexArray": lambda oid: WebGLVertexArrayObject(None, oid, VertexArrayState()),
+    }
+
+
+_WEBGL2_CREATES = _webgl2_creates()
 
 
 class ContextLostWarning(RuntimeWarning):
@@ -197,7 +226,7 @@ def process_pending_restore(ctx: Any) -> bool:
     ctx._call_failed = False
     kept = {k: v for k, v in ctx._extension_objects.items() if k == EXTENSION_NAME}
     ctx._extension_objects = kept
-    ctx._enabled_extensions = set(kept)
+    ctx._enabled_extensions = set(kept) | ctx._core_extensions
     _dispatch(ctx, WebGLContextEvent(CONTEXT_RESTORED, ""))
     return True
 
@@ -233,7 +262,8 @@ def lost_class(cls: type) -> type:
     if lost is None:
         ns: dict[str, Any] = {"__doc__": f"A lost {cls.__name__} (pywebgl.webgl.context_loss).",
                               "__module__": __name__}
-        for name in sorted(IDL_METHODS):
+        # a WebGL 2 context names its own table (WebGL 1's operations and WebGL 2's)
+        for name in sorted(getattr(cls, "_idl_methods", IDL_METHODS)):
             original = getattr(cls, name, None)
             if original is not None:
                 ns[name] = _lost_method(name, original)
@@ -251,6 +281,10 @@ def _lost_method(name: str, original: Callable) -> Callable:
                 st.error_pending = False
                 return E.CONTEXT_LOST_WEBGL
             return self._errors.pop()  # INVALID_OPERATION from WEBGL_lose_context, or 0
+    elif name in _WEBGL2_CREATES:
+        def method(self: Any, *args: Any, **kwargs: Any) -> Any:
+            check(self, args, kwargs)
+            return _WEBGL2_CREATES[name](self._new_id())
     elif name in _CREATES or name == "createShader":
         cls = _CREATES.get(name, WebGLShader)
 

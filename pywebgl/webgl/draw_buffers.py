@@ -64,12 +64,12 @@ PARAMETERS: dict[int, Any] = {
 }
 
 
-def draw_buffers_webgl(ctx: Any, buffers: Sequence[int]) -> None:
-    """``drawBuffersWEBGL(sequence<GLenum> buffers)``."""
+def draw_buffers_webgl(ctx: Any, buffers: Sequence[int], fn: str = "drawBuffersWEBGL") -> None:
+    """``drawBuffersWEBGL(sequence<GLenum> buffers)``, and WebGL 2's ``drawBuffers`` (ES 3.0.6
+    section 4.2.1 has the same rules)."""
     if isinstance(buffers, (str, bytes)) or not hasattr(buffers, "__len__"):
-        raise TypeError("drawBuffersWEBGL: buffers must be a sequence of GLenum")
+        raise TypeError(f"{fn}: buffers must be a sequence of GLenum")
     bufs = [V.to_int(b, "buffers") for b in buffers]
-    fn = "drawBuffersWEBGL"
     if len(bufs) > limits.MAX_DRAW_BUFFERS:
         ctx._error(E.INVALID_VALUE, f"{fn}: more than MAX_DRAW_BUFFERS_WEBGL buffers")
         return
@@ -105,8 +105,8 @@ def missing_outputs(ctx: Any, outputs: int) -> bool:
     (INVALID_OPERATION at draw, conformance webgl-draw-buffers: "Active draw buffers with
     missing frag outputs").  ``outputs``: how many of gl_FragData[0..] the shader defines.
     A colour mask with every channel off writes nothing and passes."""
-    if not enabled(ctx) or not any(ctx._fixed.color_mask):
-        return False
+    if ctx._context_kind != "webgl" or not enabled(ctx) or not any(ctx._fixed.color_mask):
+        return False  # a WebGL 1 rule: in ES 3.0 such a draw buffer's values are undefined
     fb = ctx._framebuffers.framebuffer
     if fb is None:  # the drawing buffer: BACK needs output 0
         return outputs < 1 and ctx._framebuffers.default_draw_buffer != E.NONE

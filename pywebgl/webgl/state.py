@@ -85,6 +85,7 @@ class VertexAttrib:
     stride: int = 0  # as specified (0 = tightly packed)
     offset: int = 0
     divisor: int = 0  # ANGLE_instanced_arrays: 0 = per vertex, d = element floor(instance / d)
+    integer: bool = False  # WebGL 2 vertexAttribIPointer (VERTEX_ATTRIB_ARRAY_INTEGER)
 
 
 @dataclass

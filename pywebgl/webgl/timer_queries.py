@@ -132,7 +132,12 @@ def state_of(ctx: Any) -> TimerState:
 
 
 def task_boundary(ctx: Any) -> None:
-    """Make the results of queries that ended before now available (see the module doc)."""
+    """Make the results of queries that ended before now available (see the module doc);
+    a WebGL 2 context's core queries and fences follow the same boundary
+    (``_on_task_boundary``: ``queries.py``, ``sync.py``)."""
     st = ctx.__dict__.get("_timer_queries")
     if st is not None:
         st.task_boundary()
+    hook = getattr(ctx, "_on_task_boundary", None)
+    if hook is not None:
+        hook()

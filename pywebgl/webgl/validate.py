@@ -233,8 +233,9 @@ def _mip_complete(levels: dict, base_w: int, base_h: int, fmt: int, gl_type: int
         w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
 
 
-def texture_complete(tex: WebGLTexture) -> bool:
-    """ES 2.0.25 section 3.7.10 plus WebGL's NPOT rule (section 5.14.8 / ES 3.8.2)."""
+def texture_complete(tex: WebGLTexture, npot_ok: bool = False) -> bool:
+    """ES 2.0.25 section 3.7.10 plus WebGL's NPOT rule (section 5.14.8 / ES 3.8.2);
+    ``npot_ok``: a WebGL 2 context, where ES 3.0 has no NPOT restriction."""
     if not tex._faces:
         return False
     base = tex._faces[0].get(0)
@@ -251,7 +252,7 @@ def texture_complete(tex: WebGLTexture) -> bool:
                 return False
     mipmapped = tex._min_filter not in (E.NEAREST, E.LINEAR)
     npot = not (is_pot(base.width) and is_pot(base.height))
-    if npot and (
+    if npot and not npot_ok and (
         mipmapped or tex._wrap_s != E.CLAMP_TO_EDGE or tex._wrap_t != E.CLAMP_TO_EDGE
     ):
         return False

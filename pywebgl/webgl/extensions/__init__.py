@@ -63,6 +63,7 @@ _MODULES: tuple[str, ...] = (
     "angle_instanced_arrays",
     "ext_blend_minmax",
     "ext_clip_control",
+    "ext_color_buffer_float",
     "ext_color_buffer_half_float",
     "ext_depth_clamp",
     "ext_disjoint_timer_query",
@@ -102,27 +103,69 @@ _MODULES: tuple[str, ...] = (
 )
 
 
-def _load() -> dict[str, Extension]:
+# The modules whose extension a WebGL 2 context offers as well (Chromium's WebGL 2 list that
+# pywebgl implements).  The WebGL 1 extensions whose functionality ES 3.0 made core are not
+# offered there (WebGL 2.0 section 5.43 "Differences": OES_vertex_array_object,
+# ANGLE_instanced_arrays, WEBGL_draw_buffers, OES_texture_float, OES_texture_half_float,
+# OES_element_index_uint, EXT_blend_minmax, EXT_frag_depth, EXT_shader_texture_lod,
+# OES_standard_derivatives, EXT_sRGB, WEBGL_depth_texture, OES_fbo_render_mipmap, and the
+# colour-buffer extensions EXT_color_buffer_float replaces); EXT_color_buffer_float is
+# WebGL 2 only.
+_WEBGL2_MODULES: tuple[str, ...] = (
+    "ext_clip_control",
+    "ext_color_buffer_float",
+    "ext_color_buffer_half_float",
+    "ext_depth_clamp",
+    "ext_float_blend",
+    "ext_polygon_offset_clamp",
+    "ext_texture_compression_bptc",
+    "ext_texture_compression_rgtc",
+    "ext_texture_filter_anisotropic",
+    "ext_texture_mirror_clamp_to_edge",
+    "khr_parallel_shader_compile",
+    "oes_texture_float_linear",
+    "stackgl_destroy_context",
+    "stackgl_resize_drawingbuffer",
+    "webgl_compressed_texture_astc",
+    "webgl_compressed_texture_etc",
+    "webgl_compressed_texture_etc1",
+    "webgl_compressed_texture_s3tc",
+    "webgl_compressed_texture_s3tc_srgb",
+    "webgl_debug_renderer_info",
+    "webgl_debug_shaders",
+    "webgl_lose_context",
+    "webgl_multi_draw",
+    "webgl_polygon_mode",
+)
+_WEBGL2_ONLY = frozenset({"ext_color_buffer_float"})
+
+
+def _load(modules: tuple[str, ...]) -> dict[str, Extension]:
     found: dict[str, Extension] = {}
-    for module_name in _MODULES:
+    for module_name in modules:
         module = importlib.import_module(f"{__name__}.{module_name}")
         ext: Extension = module.EXTENSION
         found[ext.name] = ext
     return dict(sorted(found.items()))
 
 
-REGISTRY: dict[str, Extension] = _load()
+REGISTRY: dict[str, Extension] = _load(tuple(m for m in _MODULES if m not in _WEBGL2_ONLY))
+#: what a WebGL 2 context offers
+REGISTRY_WEBGL2: dict[str, Extension] = _load(_WEBGL2_MODULES)
+_REGISTRIES = {"webgl": REGISTRY, "webgl2": REGISTRY_WEBGL2}
 
 
-def extension_names() -> list[str]:
-    """Every extension pywebgl offers, in getSupportedExtensions() order."""
-    return list(REGISTRY)
+def extension_names(kind: str = "webgl") -> list[str]:
+    """Every extension a context of ``kind`` ("webgl" or "webgl2") offers, in
+    getSupportedExtensions() order."""
+    return list(_REGISTRIES[kind])
 
 
-def lookup(name: str) -> Extension | None:
-    """The extension called ``name``, compared ASCII case-insensitively (WebGL 1.0 5.14.14)."""
+def lookup(name: str, kind: str = "webgl") -> Extension | None:
+    """The extension called ``name`` offered on a ``kind`` context, compared ASCII
+    case-insensitively (WebGL 1.0 5.14.14)."""
     folded = name.lower()
-    for ext_name, ext in REGISTRY.items():
+    for ext_name, ext in _REGISTRIES[kind].items():
         if ext_name.lower() == folded:
             return ext
     return None

@@ -1,0 +1,103 @@
+"""``WebGL2RenderingContext``: the WebGL 2.0 context, a subclass of the WebGL 1 context.
+
+``Canvas.getContext("webgl2")`` makes one.  Its methods and constants are those of the
+generated table ``idl_webgl2.json`` (``tools/gen_webgl_idl.py`` from webgl.idl + webgl2.idl);
+the constants WebGL 2 adds live in ``enums_webgl2.py`` (``WebGL2Constants``), so a WebGL 1
+context never shows them.  The entry points WebGL 2 adds are mixins, one per spec area:
+
+    api_webgl2_buffers.py    the ES 3.0 buffer targets, indexed bindings, copy / read back
+    api_webgl2_draw.py       vertex arrays, instancing, draw buffers, integer attributes,
+                             drawRangeElements, clearBuffer*
+    parameters_webgl2.py     getParameter for every ES 3.0 pname
+    samplers.py              sampler objects
+    queries.py               occlusion and transform-feedback queries
+    sync.py                  fence syncs
+
+WebGL 1 extensions that ES 3.0 made core and whose API rules are the same (vertex arrays,
+instancing, draw buffers' attachment points, 32-bit indices, MIN/MAX blending, mipmap levels
+as attachments, the derivative hint) are in ``_core_extensions``: always enabled for the API
+code, never offered by ``getExtension``, never seen by the GLSL compiler (ESSL 1.00 shaders in
+a WebGL 2 context may not enable them, as in Chromium).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pywebgl import limits
+from pywebgl.webgl import idl
+from pywebgl.webgl.api_webgl2_buffers import Webgl2BufferAPI
+from pywebgl.webgl.api_webgl2_draw import Webgl2DrawAPI
+from pywebgl.webgl.context import WebGLRenderingContext
+from pywebgl.webgl.context_factory import register_context_factory
+from pywebgl.webgl.enums_webgl2 import WebGL2Constants
+from pywebgl.webgl.objects_webgl2 import WebGLTransformFeedback
+from pywebgl.webgl.parameters_webgl2 import Webgl2ParameterAPI
+from pywebgl.webgl.queries import QueryAPI
+from pywebgl.webgl.samplers import SamplerAPI
+from pywebgl.webgl.state_webgl2 import (
+    IndexedBinding,
+    Webgl2Buffers,
+    Webgl2Misc,
+    Webgl2PixelStore,
+    Webgl2Units,
+)
+from pywebgl.webgl.sync import SyncAPI
+
+TF_BINDINGS = limits.MAX_TRANSFORM_FEEDBACK_SEPARATE_ATTRIBS
+CORE_EXTENSIONS = frozenset({
+    "ANGLE_instanced_arrays",
+    "EXT_blend_minmax",
+    "OES_element_index_uint",
+    "OES_fbo_render_mipmap",
+    "OES_standard_derivatives",
+    "OES_vertex_array_object",
+    "WEBGL_draw_buffers",
+})
+
+
+class WebGL2RenderingContext(
+    WebGL2Constants,
+    Webgl2BufferAPI,
+    Webgl2DrawAPI,
+    Webgl2ParameterAPI,
+    SamplerAPI,
+    QueryAPI,
+    SyncAPI,
+    WebGLRenderingContext,
+):
+    """A WebGL 2.0 context.  Usually obtained with ``Canvas.getContext("webgl2")``."""
+
+    _context_kind = "webgl2"
+    _core_extensions = CORE_EXTENSIONS
+    _idl_methods = frozenset(idl.load("webgl2").method_names)  # context_loss.lost_class
+
+    def _init_state(self) -> None:
+        super()._init_state()
+        self._buffers2 = Webgl2Buffers()
+        self._pixel_store2 = Webgl2PixelStore()
+        self._units2 = Webgl2Units()
+        self._misc2 = Webgl2Misc()
+        self._task = 0  # task boundaries passed (queries.py, sync.py)
+        self._pending_queries: list[Any] = []
+        self._pending_syncs: list[Any] = []
+        # the default transform feedback object (TRANSFORM_FEEDBACK_BINDING null)
+        self._transform_feedback_binding: Any = None
+        self._transform_feedback = WebGLTransformFeedback(
+            None, 0, [IndexedBinding() for _ in range(TF_BINDINGS)])
+
+    def _on_task_boundary(self) -> None:
+        """Called by ``timer_queries.task_boundary`` (Canvas.present, the Node event loop)."""
+        self._task += 1
+        for query in self._pending_queries:
+            query._available = True
+        self._pending_queries.clear()
+        for sync in self._pending_syncs:
+            sync._signaled = True
+        self._pending_syncs.clear()
+
+    def __repr__(self) -> str:
+        return f"<WebGL2RenderingContext {self._width}x{self._height}>"
+
+
+register_context_factory(WebGL2RenderingContext, "webgl2")  # Canvas.getContext("webgl2")
