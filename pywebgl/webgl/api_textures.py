@@ -221,7 +221,9 @@ class TextureAPI:
         if t != E.TEXTURE_2D and width != height:
             self._error(E.INVALID_VALUE, f"{fn}: cube map faces must be square")
             return False
-        if level > 0 and not (V.is_pot(width) and V.is_pot(height)):
+        if level > 0 and self._context_kind == "webgl" and not (
+            V.is_pot(width) and V.is_pot(height)
+        ):
             self._error(E.INVALID_VALUE, f"{fn}: NPOT size at level > 0")  # WebGL 1.0 5.14.8
             return False
         return True
@@ -544,7 +546,7 @@ class TextureAPI:
         if base is None or base.width == 0 or base.height == 0:
             self._error(E.INVALID_OPERATION, "generateMipmap: level 0 not defined")
             return
-        if not (V.is_pot(base.width) and V.is_pot(base.height)):
+        if self._context_kind == "webgl" and not (V.is_pot(base.width) and V.is_pot(base.height)):
             self._error(E.INVALID_OPERATION, "generateMipmap: NPOT level 0")  # WebGL 5.14.8
             return
         if self._refuse_compressed(base, "generateMipmap"):
@@ -591,20 +593,21 @@ class TextureAPI:
 def _box_halve(img: np.ndarray) -> np.ndarray:
     """Average 2x2 blocks of uint8 texels (a dimension already 1 stays 1), rounding half to
     even as Chromium does.  Integer sums, 256 output rows at a time, so the temporaries stay
-    small even for an 8192x8192 level."""
+    small even for an 8192x8192 level.  An odd dimension (NPOT, WebGL 2) halves to its floor
+    (ES 3.0.6 section 3.8.10): the last row / column is left out of the boxes."""
     h, w = img.shape[:2]
-    out = np.empty(((h + 1) // 2 if h > 1 else 1, (w + 1) // 2 if w > 1 else 1)
-                   + img.shape[2:], dtype=np.uint8)
+    oh, ow = (h // 2 if h > 1 else 1), (w // 2 if w > 1 else 1)
+    out = np.empty((oh, ow) + img.shape[2:], dtype=np.uint8)
     rows = 256
     for y in range(0, out.shape[0], rows):
-        part = img[2 * y : 2 * (y + rows)] if h > 1 else img
+        part = img[2 * y : 2 * min(y + rows, oh)] if h > 1 else img
         total = part.astype(np.uint16)
         div = 1
         if h > 1:
             total = total[0::2] + total[1::2]
             div *= 2
         if w > 1:
-            total = total[:, 0::2] + total[:, 1::2]
+            total = total[:, 0 : 2 * ow : 2] + total[:, 1 : 2 * ow : 2]
             div *= 2
         q, r = np.divmod(total, np.uint16(div))
         half = div // 2

@@ -8,6 +8,9 @@ context never shows them.  The entry points WebGL 2 adds are mixins, one per spe
     api_webgl2_buffers.py    the ES 3.0 buffer targets, indexed bindings, copy / read back
     api_webgl2_draw.py       vertex arrays, instancing, draw buffers, integer attributes,
                              drawRangeElements, clearBuffer*
+    api_webgl2_framebuffers.py  read/draw framebuffers, readBuffer, ES 3.0 renderbuffers,
+                             invalidation, getInternalformatParameter
+    blit.py                  blitFramebuffer
     parameters_webgl2.py     getParameter for every ES 3.0 pname
     samplers.py              sampler objects
     queries.py               occlusion and transform-feedback queries
@@ -28,9 +31,12 @@ from pywebgl import limits
 from pywebgl.webgl import idl
 from pywebgl.webgl.api_webgl2_buffers import Webgl2BufferAPI
 from pywebgl.webgl.api_webgl2_draw import Webgl2DrawAPI
+from pywebgl.webgl.api_webgl2_framebuffers import Webgl2FramebufferAPI
+from pywebgl.webgl.blit import BlitAPI
 from pywebgl.webgl.context import WebGLRenderingContext
 from pywebgl.webgl.context_factory import register_context_factory
 from pywebgl.webgl.enums_webgl2 import WebGL2Constants
+from pywebgl.webgl.formats_webgl2 import WEBGL2
 from pywebgl.webgl.objects_webgl2 import WebGLTransformFeedback
 from pywebgl.webgl.parameters_webgl2 import Webgl2ParameterAPI
 from pywebgl.webgl.queries import QueryAPI
@@ -46,6 +52,7 @@ from pywebgl.webgl.sync import SyncAPI
 
 TF_BINDINGS = limits.MAX_TRANSFORM_FEEDBACK_SEPARATE_ATTRIBS
 CORE_EXTENSIONS = frozenset({
+    WEBGL2,  # the WebGL 2 rules of formats_webgl2 (framebuffer completeness, formats)
     "ANGLE_instanced_arrays",
     "EXT_blend_minmax",
     "OES_element_index_uint",
@@ -60,6 +67,8 @@ class WebGL2RenderingContext(
     WebGL2Constants,
     Webgl2BufferAPI,
     Webgl2DrawAPI,
+    Webgl2FramebufferAPI,
+    BlitAPI,
     Webgl2ParameterAPI,
     SamplerAPI,
     QueryAPI,

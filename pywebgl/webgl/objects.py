@@ -115,6 +115,7 @@ class WebGLRenderbuffer(WebGLObject):
         self._color: np.ndarray | None = None  # uint8 (h, w, 4)
         self._depth: np.ndarray | None = None  # float32 (h, w)
         self._stencil: np.ndarray | None = None  # uint8 (h, w)
+        self._samples = 0  # WebGL 2 renderbufferStorageMultisample (stored single-sample)
 
 
 class WebGLVertexArrayObjectOES(WebGLObject):
@@ -150,6 +151,7 @@ class WebGLFramebuffer(WebGLObject):
         # WEBGL_draw_buffers: draw buffer i -> COLOR_ATTACHMENTi or NONE (EXT_draw_buffers:
         # initially COLOR_ATTACHMENT0 for buffer 0, NONE for the others)
         self._draw_buffers: list[int] = [E.COLOR_ATTACHMENT0]
+        self._read_buffer = E.COLOR_ATTACHMENT0  # WebGL 2 readBuffer (ES 3.0.6 4.3.1)
 
 
 class WebGLShader(WebGLObject):

@@ -230,10 +230,11 @@ def halve_float_level(img: np.ndarray, gl_type: int) -> np.ndarray:
     """generateMipmap of float levels: the mean of 2x2 blocks in float32 (a dimension
     already 1 stays 1), rounded to binary16 for HALF_FLOAT_OES."""
     out = img.astype(np.float32)
+    h, w = out.shape[0] // 2 * 2, out.shape[1] // 2 * 2  # odd (NPOT) sizes halve to the floor
     if out.shape[0] > 1:
-        out = (out[0::2] + out[1::2]) * np.float32(0.5)
+        out = (out[0:h:2] + out[1:h:2]) * np.float32(0.5)
     if out.shape[1] > 1:
-        out = (out[:, 0::2] + out[:, 1::2]) * np.float32(0.5)
+        out = (out[:, 0:w:2] + out[:, 1:w:2]) * np.float32(0.5)
     out = np.ascontiguousarray(out)
     return round_half(out) if gl_type == HALF_FLOAT_OES else out
 

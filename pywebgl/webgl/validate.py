@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from pywebgl.webgl import enums as E
+from pywebgl.webgl import formats_webgl2
 from pywebgl.webgl.objects import (
     CUBE_FACES,
     Attachment,
@@ -335,6 +336,8 @@ def ext_format(table: dict, key: Any, exts: Any) -> str | None:
 
 def color_format_of(att: Attachment, exts: Any = frozenset()) -> str | None:
     """The stored format string of a colour attachment, None if not colour-renderable."""
+    if "WEBGL2" in exts:  # a WebGL 2 context's formats (formats_webgl2.py)
+        return formats_webgl2.color_format_of(att, exts)
     obj = att.obj
     if isinstance(obj, WebGLRenderbuffer):
         f = obj._internal_format
@@ -361,6 +364,8 @@ def framebuffer_status(fb: WebGLFramebuffer, exts: Any = frozenset()) -> int:
     """checkFramebufferStatus for a framebuffer object (ES 2.0.25 section 4.4.5, WebGL 1.0
     section 6.6); ``exts``: the context's enabled extensions (formats they make renderable,
     WEBGL_draw_buffers' colour points, WEBGL_depth_texture)."""
+    if "WEBGL2" in exts:  # a WebGL 2 context's rules (formats_webgl2.py)
+        return formats_webgl2.framebuffer_status(fb, exts)
     atts = fb._attachments
     if not atts:
         return E.FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT

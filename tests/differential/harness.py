@@ -235,7 +235,7 @@ window.runScene = (spec) => {
   const canvas = document.createElement("canvas");
   canvas.width = spec.w; canvas.height = spec.h;
   document.body.appendChild(canvas);
-  const gl = canvas.getContext("webgl", spec.attrs);
+  const gl = canvas.getContext(spec.context || "webgl", spec.attrs);
   const objects = new Map();
   const outputs = []; const messages = [];
   const toB64 = (view) => {

@@ -1,0 +1,306 @@
+"""WebGL 2 scenes run on pywebgl and replayed in Chromium's WebGL 2 (ANGLE on SwiftShader)
+with the differential harness (``tests/differential``): core instancing and vertex arrays,
+drawRangeElements, sampler objects, NPOT textures, clearBuffer* with two draw buffers,
+blitFramebuffer (scaling, flips, LINEAR, scissor) and a multisample resolve.  The browser's
+outputs (every readPixels, every getError, the final frame) are stored in
+``data/webgl2_scenes_chromium.npz`` with a digest of each recorded call stream:
+
+    python3 -m tests.webgl2.chromium_scenes      # replay in Chromium, store, report
+"""
+
+from __future__ import annotations
+
+import base64
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tests.differential import compare as C
+from tests.differential.harness import Recorder, Run
+from tests.gl_programs import build_program
+
+DATA = Path(__file__).resolve().parent / "data" / "webgl2_scenes_chromium.npz"
+ATTRS = {"antialias": False, "preserveDrawingBuffer": True, "alpha": True}
+W = H = 32
+
+COLOR_VS = """
+attribute vec2 aPosition; attribute vec2 aOffset; attribute vec4 aColor;
+varying vec4 vColor;
+void main() {
+  vColor = aColor;
+  gl_PointSize = 4.0;
+  gl_Position = vec4(aPosition * 0.2 + aOffset, 0.0, 1.0);
+}
+"""
+COLOR_FS = "precision mediump float; varying vec4 vColor; void main() { gl_FragColor = vColor; }"
+TEX_VS = """
+attribute vec2 aPosition; varying vec2 vUv; uniform vec2 uScale;
+void main() { vUv = (aPosition * 0.5 + 0.5) * uScale; gl_Position = vec4(aPosition, 0.0, 1.0); }
+"""
+TEX_FS = """precision mediump float; varying vec2 vUv; uniform sampler2D uTex;
+void main() { gl_FragColor = texture2D(uTex, vUv); }
+"""
+QUAD = np.array([-1, -1, 1, -1, -1, 1, 1, 1], np.float32)
+
+
+def _read(gl: Any) -> None:
+    gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, np.zeros((H, W, 4), np.uint8))
+
+
+def _array(gl: Any, loc: int, data: Any, size: int, divisor: int = 0) -> Any:
+    buf = gl.createBuffer()
+    gl.bindBuffer(gl.ARRAY_BUFFER, buf)
+    gl.bufferData(gl.ARRAY_BUFFER, np.asarray(data, np.float32), gl.STATIC_DRAW)
+    gl.enableVertexAttribArray(loc)
+    gl.vertexAttribPointer(loc, size, gl.FLOAT, False, 0, 0)
+    gl.vertexAttribDivisor(loc, divisor)
+    return buf
+
+
+def _texture(gl: Any, w: int, h: int, seed: int) -> Any:
+    rng = np.random.default_rng(seed)
+    pixels = rng.integers(0, 256, (h, w, 4), dtype=np.uint8)
+    pixels[..., 3] = 255
+    tex = gl.createTexture()
+    gl.bindTexture(gl.TEXTURE_2D, tex)
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, w, h, 0, gl.RGBA, gl.UNSIGNED_BYTE, pixels)
+    return tex
+
+
+def instancing_and_vertex_arrays(gl: Any) -> None:
+    build_program(gl, COLOR_VS, COLOR_FS, attributes=["aPosition", "aOffset", "aColor"],
+                  check=False)
+    quads = gl.createVertexArray()
+    gl.bindVertexArray(quads)
+    _array(gl, 0, [-1, -1, 1, -1, -1, 1, 1, 1], 2)
+    offsets = [[-0.6, -0.6], [0.0, -0.6], [0.6, -0.6], [-0.6, 0.2], [0.0, 0.2], [0.6, 0.2]]
+    _array(gl, 1, offsets, 2, 1)
+    _array(gl, 2, [[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1]], 4, 2)
+    points = gl.createVertexArray()  # every attribute per instance: allowed in ES 3.0
+    gl.bindVertexArray(points)
+    _array(gl, 0, [0, 0], 2, 7)
+    _array(gl, 1, [[-0.8, 0.8], [-0.4, 0.8], [0.0, 0.8], [0.4, 0.8], [0.8, 0.8]], 2, 1)
+    _array(gl, 2, [[1, 1, 0, 1], [0, 1, 1, 1], [1, 0, 1, 1], [1, 1, 1, 1], [1, 0.5, 0, 1]],
+           4, 1)
+    gl.clearColor(0.1, 0.1, 0.1, 1)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.bindVertexArray(quads)
+    gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, 6)
+    gl.bindVertexArray(points)
+    gl.drawArraysInstanced(gl.POINTS, 0, 1, 5)
+    gl.getError()
+    _read(gl)
+    gl.bindVertexArray(quads)
+    idx = gl.createBuffer()
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, idx)
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, np.array([0, 1, 2, 2, 1, 3], np.uint32),
+                  gl.STATIC_DRAW)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.drawElementsInstanced(gl.TRIANGLES, 6, gl.UNSIGNED_INT, 0, 4)
+    gl.drawRangeElements(gl.TRIANGLES, 0, 3, 3, gl.UNSIGNED_INT, 12)
+    gl.getError()
+    gl.drawRangeElements(gl.TRIANGLES, 3, 0, 3, gl.UNSIGNED_INT, 0)
+    gl.getError()  # INVALID_VALUE: end < start
+    gl.bindVertexArray(None)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)  # the default vertex array has no enabled arrays
+    gl.getError()
+
+
+def samplers_and_npot(gl: Any) -> None:
+    prog = build_program(gl, TEX_VS, TEX_FS, attributes=["aPosition"], check=False)
+    _array(gl, 0, QUAD, 2)
+    scale = gl.getUniformLocation(prog, "uScale")
+    _texture(gl, 3, 5, 7)  # NPOT with REPEAT wrapping: complete in WebGL 2 (not in WebGL 1)
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR)
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR)
+    gl.uniform2f(scale, 2.0, 1.5)
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+    _read(gl)
+    sampler = gl.createSampler()
+    gl.samplerParameteri(sampler, gl.TEXTURE_MIN_FILTER, gl.NEAREST)
+    gl.samplerParameteri(sampler, gl.TEXTURE_MAG_FILTER, gl.NEAREST)
+    gl.samplerParameteri(sampler, gl.TEXTURE_WRAP_S, gl.MIRRORED_REPEAT)
+    gl.samplerParameteri(sampler, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE)
+    gl.bindSampler(0, sampler)
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+    _read(gl)
+    gl.bindSampler(0, None)  # the texture's own LINEAR/REPEAT again
+    gl.uniform2f(scale, 1.0, 1.0)
+    gl.generateMipmap(gl.TEXTURE_2D)  # NPOT mipmaps: allowed in WebGL 2
+    gl.getError()
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST_MIPMAP_NEAREST)
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+    gl.getError()
+
+
+def _color_rb(gl: Any, fmt: int, w: int, h: int, samples: int = 0) -> Any:
+    rb = gl.createRenderbuffer()
+    gl.bindRenderbuffer(gl.RENDERBUFFER, rb)
+    if samples:
+        gl.renderbufferStorageMultisample(gl.RENDERBUFFER, samples, fmt, w, h)
+    else:
+        gl.renderbufferStorage(gl.RENDERBUFFER, fmt, w, h)
+    return rb
+
+
+def clear_buffers(gl: Any) -> None:
+    fb = gl.createFramebuffer()
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb)
+    a, b = _color_rb(gl, gl.RGBA8, W, H), _color_rb(gl, gl.RGBA4, W, H)
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, a)
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT1, gl.RENDERBUFFER, b)
+    ds = _color_rb(gl, gl.DEPTH24_STENCIL8, W, H)
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_STENCIL_ATTACHMENT, gl.RENDERBUFFER, ds)
+    gl.checkFramebufferStatus(gl.FRAMEBUFFER)
+    gl.drawBuffers([gl.COLOR_ATTACHMENT0, gl.COLOR_ATTACHMENT1])
+    gl.clearBufferfv(gl.COLOR, 0, np.array([1.0, 0.25, 0.0, 1.0], np.float32))
+    gl.enable(gl.SCISSOR_TEST)
+    gl.scissor(4, 4, 20, 12)
+    gl.clearBufferfv(gl.COLOR, 1, np.array([9, 9, 0.0, 0.5, 0.6, 7], np.float32), 2)
+    gl.disable(gl.SCISSOR_TEST)
+    gl.clearBufferfi(gl.DEPTH_STENCIL, 0, 0.25, 3)
+    gl.clearBufferiv(gl.COLOR, 0, np.array([1, 2, 3, 4], np.int32))
+    gl.getError()  # INVALID_OPERATION: a fixed-point draw buffer
+    gl.clearBufferfv(gl.COLOR, 8, np.array([1, 1, 1, 1], np.float32))
+    gl.getError()  # INVALID_VALUE: drawbuffer >= MAX_DRAW_BUFFERS
+    gl.enable(gl.RASTERIZER_DISCARD)
+    gl.clearBufferfv(gl.COLOR, 0, np.array([0, 0, 1, 1], np.float32))  # discarded
+    gl.disable(gl.RASTERIZER_DISCARD)
+    gl.readBuffer(gl.COLOR_ATTACHMENT1)
+    _read(gl)
+    gl.readBuffer(gl.COLOR_ATTACHMENT0)
+    _read(gl)
+    # the depth and stencil clears, seen through depth and stencil tests
+    build_program(gl, COLOR_VS, COLOR_FS, attributes=["aPosition", "aOffset", "aColor"],
+                  check=False)
+    _array(gl, 0, [-5, -5, 5, -5, -5, 5, 5, 5], 2)
+    gl.vertexAttrib2f(1, 0.0, 0.0)
+    gl.vertexAttrib4f(2, 0.0, 1.0, 0.0, 1.0)
+    gl.drawBuffers([gl.COLOR_ATTACHMENT0])
+    gl.enable(gl.DEPTH_TEST)
+    gl.depthFunc(gl.GREATER)  # z 0 maps to depth 0.5 > 0.25: passes
+    gl.enable(gl.STENCIL_TEST)
+    gl.stencilFunc(gl.EQUAL, 3, 0xFF)
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+    gl.getError()
+    _read(gl)
+
+
+def blits(gl: Any) -> None:
+    src_fb = gl.createFramebuffer()
+    gl.bindFramebuffer(gl.FRAMEBUFFER, src_fb)
+    tex = _texture(gl, 4, 4, 3)
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0)
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, None)
+    gl.clearColor(0.2, 0.2, 0.2, 1)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.blitFramebuffer(0, 0, 4, 4, 0, 0, 16, 16, gl.COLOR_BUFFER_BIT, gl.NEAREST)  # 4x
+    gl.blitFramebuffer(0, 0, 4, 4, 32, 0, 16, 16, gl.COLOR_BUFFER_BIT, gl.NEAREST)  # x flip
+    gl.blitFramebuffer(1, 1, 3, 3, 0, 16, 16, 32, gl.COLOR_BUFFER_BIT, gl.LINEAR)  # 8x linear
+    gl.enable(gl.SCISSOR_TEST)
+    gl.scissor(20, 20, 8, 8)
+    gl.blitFramebuffer(0, 4, 4, 0, 16, 16, 32, 32, gl.COLOR_BUFFER_BIT, gl.NEAREST)  # y flip
+    gl.disable(gl.SCISSOR_TEST)
+    gl.blitFramebuffer(0, 0, 4, 4, 0, 0, 4, 4, gl.DEPTH_BUFFER_BIT, gl.LINEAR)
+    gl.getError()  # INVALID_OPERATION: LINEAR depth
+    gl.blitFramebuffer(0, 0, 4, 4, 0, 0, 4, 4, 0x8000, gl.NEAREST)
+    gl.getError()  # INVALID_VALUE: mask bits
+    gl.blitFramebuffer(0, 0, 4, 4, 0, 0, 4, 4, gl.COLOR_BUFFER_BIT, gl.LINEAR_MIPMAP_LINEAR)
+    gl.getError()  # INVALID_ENUM: filter
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, None)
+    _read(gl)
+    # the drawing buffer blitted (shrunk, from a part outside it) into a renderbuffer
+    dst_fb = gl.createFramebuffer()
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, dst_fb)
+    rb = _color_rb(gl, gl.RGBA8, W, H)
+    gl.framebufferRenderbuffer(gl.DRAW_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, rb)
+    gl.clearColor(0, 0, 1, 1)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.blitFramebuffer(-8, -8, 40, 40, 0, 0, 24, 24, gl.COLOR_BUFFER_BIT, gl.NEAREST)
+    gl.getError()
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, dst_fb)
+    _read(gl)
+    gl.bindFramebuffer(gl.FRAMEBUFFER, None)
+
+
+def multisample_resolve(gl: Any) -> None:
+    ms_fb = gl.createFramebuffer()
+    gl.bindFramebuffer(gl.FRAMEBUFFER, ms_fb)
+    rb = _color_rb(gl, gl.RGBA8, W, H, samples=4)
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, rb)
+    gl.checkFramebufferStatus(gl.FRAMEBUFFER)
+    gl.clearColor(0.5, 0, 0, 1)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    build_program(gl, COLOR_VS, COLOR_FS, attributes=["aPosition", "aOffset", "aColor"],
+                  check=False)
+    _array(gl, 0, [-2.5, -2.5, 2.5, -2.5, -2.5, 2.5, 2.5, 2.5], 2)  # pixels 8..24: whole
+    gl.vertexAttrib2f(1, 0.0, 0.0)
+    gl.vertexAttrib4f(2, 0.0, 0.75, 1.0, 1.0)
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, None)
+    gl.blitFramebuffer(0, 0, W, H, 0, 0, W, H, gl.COLOR_BUFFER_BIT, gl.NEAREST)
+    gl.getError()
+    gl.blitFramebuffer(0, 0, W, H, 0, 0, W // 2, H // 2, gl.COLOR_BUFFER_BIT, gl.NEAREST)
+    gl.getError()  # INVALID_OPERATION: a resolve cannot scale
+    gl.bindFramebuffer(gl.FRAMEBUFFER, None)
+
+
+@dataclass
+class Scene:
+    fn: Any
+    tol: int
+    note: str
+
+
+SCENES: dict[str, Scene] = {
+    "instancing_and_vertex_arrays": Scene(instancing_and_vertex_arrays, 0, "exact"),
+    "samplers_and_npot": Scene(samplers_and_npot, 1, "bilinear weights round, <= 1"),
+    "clear_buffers": Scene(clear_buffers, 0, "exact"),
+    "blits": Scene(blits, 1, "LINEAR blit weights round, <= 1"),
+    "multisample_resolve": Scene(multisample_resolve, 0, "whole-pixel coverage: exact"),
+}
+
+
+def run_pywebgl(scene: Scene, compiled: bool | None = None) -> tuple[Run, dict]:
+    """Run a scene on a pywebgl WebGL 2 context; its outputs and the program to replay."""
+    from pywebgl import Canvas
+    from pywebgl.pipeline.software_renderer import SoftwareRenderer
+
+    canvas = Canvas(W, H)
+    gl = canvas.getContext("webgl2", dict(ATTRS),
+                           renderer=SoftwareRenderer(defer=True, compiled=compiled))
+    rec = Recorder(gl)
+    scene.fn(rec)
+    rec.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, np.zeros((H, W, 4), np.uint8))
+    program = {"composite": False, "w": W, "h": H, "attrs": ATTRS, "context": "webgl2",
+               "cmds": rec.commands, "blobs": [base64.b64encode(b).decode() for b in rec.blobs]}
+    return Run(outputs=rec.outputs), program
+
+
+def load() -> dict[str, dict]:
+    return C.load_oracle(DATA)
+
+
+def main(argv: list[str]) -> int:
+    from tests.differential.harness import Browser
+
+    entries = {}
+    with Browser() as browser:
+        for name, scene in SCENES.items():
+            ours, program = run_pywebgl(scene)
+            theirs = browser.run(program, ours.outputs)
+            verdict = C.compare(ours.outputs, theirs.outputs, scene.tol, 0.0)
+            print(f"{name:30s} {'ok' if verdict.ok else 'DIFF'} differing={verdict.differing} "
+                  f"max={verdict.max_delta} {verdict.text[:400]} {theirs.messages or ''}")
+            entries[name] = {"digest": C.program_digest(program), "messages": theirs.messages,
+                             "outputs": theirs.outputs}
+    if "--check" not in argv:
+        C.save_oracle(entries, DATA)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
