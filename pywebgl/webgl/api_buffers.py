@@ -15,6 +15,7 @@ from pywebgl.webgl.objects import WebGLBuffer
 
 class BufferAPI:
     _BUFFER_TARGETS = V.BUFFER_TARGETS  # a WebGL 2 context has more (api_webgl2_buffers.py)
+    _BUFFER_USAGES = V.BUFFER_USAGES
 
     # -- buffers ------------------------------------------------------------------------------
     def _bound_buffer(self: Any, target: int) -> WebGLBuffer | None:
@@ -58,7 +59,7 @@ class BufferAPI:
         if t not in self._BUFFER_TARGETS:
             self._error(E.INVALID_ENUM, "bufferData: target")
             return
-        if u not in V.BUFFER_USAGES:
+        if u not in self._BUFFER_USAGES:
             self._error(E.INVALID_ENUM, "bufferData: usage")
             return
         if size < 0:

@@ -70,6 +70,7 @@ def _slice(ctx: Any, view: Any, src_offset: Any, length: Any, fn: str) -> np.nda
 
 class Webgl2BufferAPI:
     _BUFFER_TARGETS = TARGETS
+    _BUFFER_USAGES = USAGES
 
     def _bound_buffer(self: Any, target: int) -> WebGLBuffer | None:
         if target == E.ARRAY_BUFFER:

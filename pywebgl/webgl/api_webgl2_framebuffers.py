@@ -93,11 +93,8 @@ class Webgl2FramebufferAPI:
         if not ok:
             return None
         a = V.to_int(attachment)
-        if a not in _DEPTH_POINTS and _color_point(a) is None:
-            if DB.color_point_index(a) is not None:
-                self._error(E.INVALID_OPERATION, f"{fn}: past MAX_COLOR_ATTACHMENTS")
-            else:
-                self._error(E.INVALID_ENUM, f"{fn}: attachment")
+        if a not in _DEPTH_POINTS and _color_point(a) is None:  # past MAX_COLOR_ATTACHMENTS
+            self._error(E.INVALID_ENUM, f"{fn}: attachment")  # too, as Chromium
             return None
         if fb is None:
             self._error(E.INVALID_OPERATION, f"{fn}: default framebuffer bound")
@@ -182,11 +179,11 @@ class Webgl2FramebufferAPI:
             att = d
         else:
             att = fb._attachments.get(a)
-        if att is None:
+        if att is None:  # ES 3.0.6 section 6.1.13: OBJECT_NAME is null, the rest an error
             if p == E.FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE:
                 return E.NONE
-            self._error(E.INVALID_ENUM if p != E.FRAMEBUFFER_ATTACHMENT_OBJECT_NAME
-                        else E.INVALID_OPERATION, f"{fn}: pname of an empty attachment")
+            if p != E.FRAMEBUFFER_ATTACHMENT_OBJECT_NAME:
+                self._error(E.INVALID_OPERATION, f"{fn}: pname of an empty attachment")
             return None
         if p == E.FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE:
             return E.TEXTURE if isinstance(att.obj, WebGLTexture) else E.RENDERBUFFER
