@@ -20,6 +20,7 @@ import numpy as np
 from pywebgl import limits
 from pywebgl.glsl.interface import BASIC_TYPES, LinkResult, UniformSlot
 from pywebgl.webgl import enums as E
+from pywebgl.webgl import enums_webgl2 as E2
 from pywebgl.webgl import validate as V
 from pywebgl.webgl.objects import (
     WebGLActiveInfo,
@@ -46,6 +47,17 @@ _CATEGORY: dict[int, tuple[str, int]] = {
     E.BOOL_VEC4: ("bool", 4),
     E.FLOAT_MAT2: ("mat", 2), E.FLOAT_MAT3: ("mat", 3), E.FLOAT_MAT4: ("mat", 4),
     E.SAMPLER_2D: ("sampler", 1), E.SAMPLER_CUBE: ("sampler", 1),
+    # the GLSL ES 3.00 types (WebGL 2; ES 3.0.6 table 2.10): uint, non-square matrices
+    # ("mCR": C columns of R rows), the samplers of the new kinds
+    E.UNSIGNED_INT: ("uint", 1), E2.UNSIGNED_INT_VEC2: ("uint", 2),
+    E2.UNSIGNED_INT_VEC3: ("uint", 3), E2.UNSIGNED_INT_VEC4: ("uint", 4),
+    E2.FLOAT_MAT2x3: ("m23", 6), E2.FLOAT_MAT2x4: ("m24", 8), E2.FLOAT_MAT3x2: ("m32", 6),
+    E2.FLOAT_MAT3x4: ("m34", 12), E2.FLOAT_MAT4x2: ("m42", 8), E2.FLOAT_MAT4x3: ("m43", 12),
+    **{t: ("sampler", 1) for t in (
+        E2.SAMPLER_3D, E2.SAMPLER_2D_SHADOW, E2.SAMPLER_2D_ARRAY, E2.SAMPLER_2D_ARRAY_SHADOW,
+        E2.SAMPLER_CUBE_SHADOW, E2.INT_SAMPLER_2D, E2.INT_SAMPLER_3D, E2.INT_SAMPLER_CUBE,
+        E2.INT_SAMPLER_2D_ARRAY, E2.UNSIGNED_INT_SAMPLER_2D, E2.UNSIGNED_INT_SAMPLER_3D,
+        E2.UNSIGNED_INT_SAMPLER_CUBE, E2.UNSIGNED_INT_SAMPLER_2D_ARRAY)},
 }  # fmt: skip
 SAMPLER_TYPES = frozenset({E.SAMPLER_2D, E.SAMPLER_CUBE})
 _INDEXED = re.compile(r"(.*)\[(\d+)\]")
@@ -384,14 +396,19 @@ class ProgramAPI:
             return
         slot: UniformSlot = location._slot
         cat, comps = _CATEGORY[slot.gl_type]
+        # kinds: "f", "i", "u" (WebGL 2 uniform*ui), "m" (square n x n), "mCR" (WebGL 2)
         elem = n * n if kind == "m" else n
         if vector_call and (values.size == 0 or values.size % elem):
             self._error(E.INVALID_VALUE, "uniform*v: array length not a multiple of the type")
             return
         if kind == "m":
             ok = cat == "mat" and comps == n
+        elif kind.startswith("m"):
+            ok = cat == kind
         elif kind == "f":
             ok = cat in ("float", "bool") and comps == n
+        elif kind == "u":  # ES 3.0.6 section 2.12.6: Uniform*ui loads uint and bool
+            ok = cat in ("uint", "bool") and comps == n
         else:
             ok = (cat in ("int", "bool") and comps == n) or (cat == "sampler" and n == 1)
         if not ok:

@@ -11,6 +11,8 @@ context never shows them.  The entry points WebGL 2 adds are mixins, one per spe
     api_webgl2_framebuffers.py  read/draw framebuffers, readBuffer, ES 3.0 renderbuffers,
                              invalidation, getInternalformatParameter
     blit.py                  blitFramebuffer
+    api_webgl2_programs.py   uniform*ui, non-square / transposed matrices, srcOffset forms,
+                             getFragDataLocation, uniform-block queries
     parameters_webgl2.py     getParameter for every ES 3.0 pname
     samplers.py              sampler objects
     queries.py               occlusion and transform-feedback queries
@@ -32,6 +34,7 @@ from pywebgl.webgl import idl
 from pywebgl.webgl.api_webgl2_buffers import Webgl2BufferAPI
 from pywebgl.webgl.api_webgl2_draw import Webgl2DrawAPI
 from pywebgl.webgl.api_webgl2_framebuffers import Webgl2FramebufferAPI
+from pywebgl.webgl.api_webgl2_programs import Webgl2ProgramAPI
 from pywebgl.webgl.blit import BlitAPI
 from pywebgl.webgl.context import WebGLRenderingContext
 from pywebgl.webgl.context_factory import register_context_factory
@@ -69,6 +72,7 @@ class WebGL2RenderingContext(
     Webgl2DrawAPI,
     Webgl2FramebufferAPI,
     BlitAPI,
+    Webgl2ProgramAPI,
     Webgl2ParameterAPI,
     SamplerAPI,
     QueryAPI,

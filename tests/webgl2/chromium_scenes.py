@@ -248,6 +248,51 @@ def multisample_resolve(gl: Any) -> None:
     gl.bindFramebuffer(gl.FRAMEBUFFER, None)
 
 
+UNIFORM_VS = """
+attribute vec2 aPosition; uniform mat4 uM; uniform vec4 uShift[3];
+void main() { gl_Position = uM * vec4(aPosition, 0.0, 1.0) + uShift[1]; }
+"""
+UNIFORM_FS = """precision mediump float; uniform bool uRed; uniform bvec2 uGreen;
+uniform vec4 uColor[2];
+void main() {
+  gl_FragColor = uColor[1] + vec4(uRed ? 1.0 : 0.0, uGreen.y ? 1.0 : 0.0, 0.0, 0.0);
+}
+"""
+
+
+def uniforms(gl: Any) -> None:
+    """Transposed matrices, srcOffset/srcLength of vector setters, uniform*ui on bools."""
+    prog = build_program(gl, UNIFORM_VS, UNIFORM_FS, attributes=["aPosition"], check=False)
+    _array(gl, 0, [-0.5, -0.5, 0.5, -0.5, -0.5, 0.5], 2)
+    loc = lambda name: gl.getUniformLocation(prog, name)  # noqa: E731
+    # row-major: x' = 0.5 x + 0.25, y' = y (a translation in the last column)
+    rows = np.array([0.5, 0, 0, 0.25, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], np.float32)
+    gl.uniformMatrix4fv(loc("uM"), True, np.concatenate([np.zeros(3, np.float32), rows]), 3)
+    gl.getError()
+    gl.uniform4fv(loc("uShift"), np.array([9, 9, 0, 0.25, 0, 0, 0, 0, 0, 0, 0, 9], np.float32),
+                  2, 8)  # uShift[0] = (0, .25, 0, 0), uShift[1] = 0
+    gl.uniform4fv(loc("uShift[1]"), np.array([0, 0, 0, 0, 0, -0.25, 0, 0], np.float32), 4)
+    gl.uniform4fv(loc("uColor"), np.array([0, 0, 0, 1, 0, 0, 0.5, 1], np.float32))
+    gl.uniform1ui(loc("uRed"), 7)
+    gl.uniform2ui(loc("uGreen"), 0, 1)
+    gl.getError()
+    gl.uniform1ui(loc("uColor"), 1)  # a float uniform: INVALID_OPERATION
+    gl.getError()
+    gl.uniformMatrix2x3fv(loc("uM"), False, np.zeros(6, np.float32))  # not a mat2x3
+    gl.getError()
+    gl.uniform4fv(loc("uColor"), np.zeros(8, np.float32), 9)  # srcOffset past the end
+    gl.getError()
+    gl.uniform4fv(loc("uColor"), np.zeros(8, np.float32), 2, 4)  # one vec4 from element 2
+    gl.getError()
+    gl.uniform1i(loc("uRed"), 1)
+    gl.getError()
+    gl.clearColor(0, 0, 0, 1)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.uniform4fv(loc("uColor[1]"), np.array([0, 0, 0.5, 1], np.float32))
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    gl.getError()
+
+
 @dataclass
 class Scene:
     fn: Any
@@ -261,6 +306,7 @@ SCENES: dict[str, Scene] = {
     "clear_buffers": Scene(clear_buffers, 0, "exact"),
     "blits": Scene(blits, 1, "LINEAR blit weights round, <= 1"),
     "multisample_resolve": Scene(multisample_resolve, 0, "whole-pixel coverage: exact"),
+    "uniforms": Scene(uniforms, 0, "exact"),
 }
 
 

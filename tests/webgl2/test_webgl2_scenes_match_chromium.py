@@ -23,6 +23,7 @@ EXPECTED_ERRORS = {
     "clear_buffers": [0x0502, 0x0501, 0],
     "blits": [0x0502, 0x0501, 0x0500, 0],
     "multisample_resolve": [0, 0x0502],
+    "uniforms": [0, 0, 0x0502, 0x0502, 0x0501, 0, 0, 0],
 }
 
 
