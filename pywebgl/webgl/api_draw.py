@@ -65,12 +65,15 @@ def texture_snapshot(
     base = tex._faces[0].get(0) if tex._faces else None
     storage = "rgba8" if base is None else TF.storage_kind(base.internal_format, base.type)
     complete = V.texture_complete(tex, npot_ok=getattr(ctx, "_context_kind", "") == "webgl2")
-    ext = TF.LINEAR_EXTENSIONS.get(base.type) if base is not None else None
-    if complete and storage == "float" and ext is not None:  # compressed float: filterable
+    need = TF.filter_requirement(base.internal_format, base.type) if base is not None else None
+    if complete and need is not None:
         linear = tex._mag_filter == E.LINEAR or tex._min_filter not in (
             E.NEAREST, E.NEAREST_MIPMAP_NEAREST
         )  # OES_texture_float_linear: anything but these filters
-        complete = not linear or (ctx is not None and ctx._extension_enabled(ext))
+        complete = not linear or (need != "never" and ctx is not None
+                                  and ctx._extension_enabled(need))
+    if storage in ("int", "uint"):  # WebGL 2 integer textures: a float sampler cannot read
+        complete = False  # them (ES 3.0.6 section 3.8.13); isampler / usampler come with ES 3.00
     aniso = min(float(tex._max_anisotropy), TF.MAX_ANISOTROPY)
     return TextureSnapshot(
         target, levels, tex._min_filter, tex._mag_filter, tex._wrap_s, tex._wrap_t,

@@ -479,7 +479,8 @@ def fbo_target(fb: WebGLFramebuffer, exts: Any, *, reading: bool = False) -> Ren
         if isinstance(obj, WebGLTexture):
             lv = obj._level(att.tex_target, att.level)
             if point == E.DEPTH_ATTACHMENT:
-                depth, depth_bits = lv.data, (16 if lv.type == E.UNSIGNED_SHORT else 24)
+                bits16 = lv.internal_format == E.DEPTH_COMPONENT16 or lv.type == E.UNSIGNED_SHORT
+                depth, depth_bits = lv.data, (16 if bits16 else 24)
             elif lv.stencil is not None:
                 stencil, stencil_bits = lv.stencil, 8
         elif point == E.DEPTH_ATTACHMENT:

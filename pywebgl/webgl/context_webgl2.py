@@ -10,6 +10,8 @@ context never shows them.  The entry points WebGL 2 adds are mixins, one per spe
                              drawRangeElements, clearBuffer*
     api_webgl2_framebuffers.py  read/draw framebuffers, readBuffer, ES 3.0 renderbuffers,
                              invalidation, getInternalformatParameter
+    api_webgl2_textures.py   sized formats, texStorage2D, ES 3.0 texture parameters, pixel
+                             store, PIXEL_UNPACK_BUFFER uploads
     blit.py                  blitFramebuffer
     api_webgl2_programs.py   uniform*ui, non-square / transposed matrices, srcOffset forms,
                              getFragDataLocation, uniform-block queries
@@ -35,6 +37,7 @@ from pywebgl.webgl.api_webgl2_buffers import Webgl2BufferAPI
 from pywebgl.webgl.api_webgl2_draw import Webgl2DrawAPI
 from pywebgl.webgl.api_webgl2_framebuffers import Webgl2FramebufferAPI
 from pywebgl.webgl.api_webgl2_programs import Webgl2ProgramAPI
+from pywebgl.webgl.api_webgl2_textures import Webgl2TextureAPI
 from pywebgl.webgl.blit import BlitAPI
 from pywebgl.webgl.context import WebGLRenderingContext
 from pywebgl.webgl.context_factory import register_context_factory
@@ -71,6 +74,7 @@ class WebGL2RenderingContext(
     Webgl2BufferAPI,
     Webgl2DrawAPI,
     Webgl2FramebufferAPI,
+    Webgl2TextureAPI,
     BlitAPI,
     Webgl2ProgramAPI,
     Webgl2ParameterAPI,

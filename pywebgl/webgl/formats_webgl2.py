@@ -21,6 +21,7 @@ from typing import Any
 
 from pywebgl.webgl import enums as E
 from pywebgl.webgl import enums_webgl2 as E2
+from pywebgl.webgl import texture_formats_webgl2 as T2
 from pywebgl.webgl.objects import WebGLRenderbuffer
 
 WEBGL2 = "WEBGL2"  # the marker name in a WebGL 2 context's _enabled_extensions
@@ -140,8 +141,12 @@ def depth_stencil_of(att: Any, exts: Any) -> tuple[bool, bool]:
         fmt = RENDERBUFFER_FORMATS.get(obj._internal_format)
         return (fmt is not None and fmt.bits[4] > 0), (fmt is not None and fmt.bits[5] > 0)
     lv = obj._level(att.tex_target, att.level)
-    entry = None if lv is None else DEPTH_TEXTURES.get((lv.internal_format, lv.type))
-    return (False, False) if entry is None else entry
+    if lv is None:
+        return False, False
+    sized = T2.lookup(lv.internal_format)
+    if sized is not None:
+        return sized.kind == "depth", sized.kind == "depth" and sized.channels == 2
+    return DEPTH_TEXTURES.get((lv.internal_format, lv.type), (False, False))
 
 
 def color_format_of(att: Any, exts: Any) -> str | None:
@@ -154,6 +159,11 @@ def color_format_of(att: Any, exts: Any) -> str | None:
     lv = obj._level(att.tex_target, att.level)
     if lv is None:
         return None
+    sized = T2.lookup(lv.internal_format)
+    if sized is not None:  # ES 3.0.6 table 3.13's colour-renderable column (as stored)
+        if sized.renderable in ("RGBA16F", "RGBA32F") and COLOR_BUFFER_FLOAT not in exts:
+            return None
+        return sized.renderable
     key = (lv.internal_format, lv.type)
     found = COLOR_RENDERABLE_TEXTURE.get(key)
     if found is None and COLOR_BUFFER_FLOAT in exts:  # float textures (ES 3.0 table 3.2)

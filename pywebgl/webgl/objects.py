@@ -64,6 +64,7 @@ class TextureLevel:
     type: int  # UNSIGNED_BYTE, a packed 565/4444/5551 type, or an extension's
     data: np.ndarray  # row 0 = first row uploaded
     stencil: np.ndarray | None = None  # uint8 (h, w) for DEPTH_STENCIL, else None
+    depth: int = 1  # WebGL 2 TEXTURE_3D / TEXTURE_2D_ARRAY: layers (data is (d, h, w, ...))
 
 
 CUBE_FACES = (
@@ -89,13 +90,24 @@ class WebGLTexture(WebGLObject):
         self._wrap_s = E.REPEAT
         self._wrap_t = E.REPEAT
         self._max_anisotropy = 1.0  # EXT_texture_filter_anisotropic
+        # WebGL 2 (ES 3.0.6 table 6.10): level range, LOD range, WRAP_R, compare, immutability
+        self._base_level = 0
+        self._max_level = 1000
+        self._min_lod = -1000.0
+        self._max_lod = 1000.0
+        self._wrap_r = E.REPEAT
+        self._compare_mode = E.NONE
+        self._compare_func = E.LEQUAL
+        self._immutable_levels = 0  # texStorage*: the level count, 0 = mutable
 
     def _set_target(self, target: int) -> None:
         self._target = target
         self._faces = [{} for _ in range(6 if target == E.TEXTURE_CUBE_MAP else 1)]
 
     def _face_index(self, image_target: int) -> int:
-        return 0 if image_target == E.TEXTURE_2D else image_target - E.TEXTURE_CUBE_MAP_POSITIVE_X
+        if image_target in (E.TEXTURE_2D, 0x806F, 0x8C1A):  # TEXTURE_2D, _3D, _2D_ARRAY
+            return 0
+        return image_target - E.TEXTURE_CUBE_MAP_POSITIVE_X
 
     def _level(self, image_target: int, level: int) -> TextureLevel | None:
         if not self._faces:

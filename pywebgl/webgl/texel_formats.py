@@ -22,6 +22,7 @@ import numpy as np
 
 from pywebgl.webgl import enums as E
 from pywebgl.webgl import formats as F
+from pywebgl.webgl import texture_formats_webgl2 as T2
 from pywebgl.webgl.compressed import FORMATS
 
 HALF_FLOAT_OES = 0x8D61
@@ -54,6 +55,9 @@ _SRGB_EXT = "EXT_sRGB"
 
 def storage_kind(internal_format: int, gl_type: int) -> str:
     """The ``TEXTURE_STORAGE`` name of a level of this internal format and type."""
+    sized = T2.lookup(internal_format)  # a WebGL 2 sized format (texture_formats_webgl2.py)
+    if sized is not None:
+        return sized.kind
     compressed = FORMATS.get(internal_format)  # decoded at upload (api_compressed.py)
     if compressed is not None:
         return "float" if compressed.kind == "float32" else "srgb8" if compressed.srgb else "rgba8"
@@ -64,6 +68,17 @@ def storage_kind(internal_format: int, gl_type: int) -> str:
     if internal_format in DEPTH_FORMATS:
         return "depth"
     return "rgba8"
+
+
+def filter_requirement(internal_format: int, gl_type: int) -> str | None:
+    """What LINEAR filtering of a level needs: None (always allowed), an extension name, or
+    "never" (integer and depth formats, ES 3.0.6 section 3.8.13)."""
+    sized = T2.lookup(internal_format)
+    if sized is not None:
+        return None if sized.filter == "yes" else sized.filter
+    if FORMATS.get(internal_format) is not None:
+        return None  # compressed float formats filter (api_compressed.py)
+    return LINEAR_EXTENSIONS.get(gl_type) if gl_type in FLOAT_TYPES else None
 
 
 def is_extension_format(fmt: int, gl_type: int) -> bool:
