@@ -293,6 +293,87 @@ def uniforms(gl: Any) -> None:
     gl.getError()
 
 
+def _textured_quads(gl: Any, prog: Any, textures: list[Any]) -> None:
+    """Draw each texture into its own cell of a 4 x 4 grid (NEAREST, magnified)."""
+    scale = gl.getUniformLocation(prog, "uScale")
+    gl.uniform2f(scale, 1.0, 1.0)
+    cell = W // 4
+    for i, tex in enumerate(textures):
+        gl.bindTexture(gl.TEXTURE_2D, tex)
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST)
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST)
+        gl.viewport((i % 4) * cell, (i // 4) * cell, cell, cell)
+        gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+    gl.viewport(0, 0, W, H)
+
+
+def sized_textures(gl: Any) -> None:
+    """ES 3.0 sized formats sampled (each format's stored precision and channel fill),
+    texStorage2D + texSubImage2D, the unpack row length / skips, a PIXEL_UNPACK_BUFFER."""
+    prog = build_program(gl, TEX_VS, TEX_FS, attributes=["aPosition"], check=False)
+    _array(gl, 0, QUAD, 2)
+    rng = np.random.default_rng(11)
+    texel = rng.random((2, 2, 4)).astype(np.float32)
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1)
+    uploads = [
+        (gl.R8, gl.RED, gl.UNSIGNED_BYTE, (texel[..., :1] * 255).astype(np.uint8)),
+        (gl.RG8, gl.RG, gl.UNSIGNED_BYTE, (texel[..., :2] * 255).astype(np.uint8)),
+        (gl.RGB8, gl.RGB, gl.UNSIGNED_BYTE, (texel[..., :3] * 255).astype(np.uint8)),
+        (gl.R16F, gl.RED, gl.FLOAT, texel[..., :1] * 0.5 + 0.25),
+        (gl.RG16F, gl.RG, gl.HALF_FLOAT, (texel[..., :2] * 0.9).astype(np.float16).view(np.uint16)),
+        (gl.RGBA16F, gl.RGBA, gl.FLOAT, texel),
+        (gl.R32F, gl.RED, gl.FLOAT, texel[..., :1]),
+        (gl.R11F_G11F_B10F, gl.RGB, gl.FLOAT, texel[..., :3] * 0.8),
+        (gl.RGB9_E5, gl.RGB, gl.FLOAT, texel[..., :3] * 0.7),
+        (gl.RGBA8_SNORM, gl.RGBA, gl.BYTE, ((texel * 2 - 1) * 127).astype(np.int8)),
+        (gl.RGB10_A2, gl.RGBA, gl.UNSIGNED_INT_2_10_10_10_REV,
+         np.array([0x3FF | (512 << 10) | (3 << 30), 100 | (900 << 20) | (1 << 30),
+                   (300 << 10) | (2 << 30), 1023 << 20], np.uint32)),
+        (gl.SRGB8_ALPHA8, gl.RGBA, gl.UNSIGNED_BYTE, (texel * 255).astype(np.uint8)),
+        (gl.RGB565, gl.RGB, gl.UNSIGNED_SHORT_5_6_5,
+         np.array([0xF800, 0x07E0, 0x001F, 0x1234], np.uint16)),
+    ]
+    textures = []
+    for ifmt, fmt, ty, data in uploads:
+        tex = gl.createTexture()
+        gl.bindTexture(gl.TEXTURE_2D, tex)
+        gl.texImage2D(gl.TEXTURE_2D, 0, ifmt, 2, 2, 0, fmt, ty, np.ascontiguousarray(data))
+        gl.getError()
+        textures.append(tex)
+    # immutable storage, filled with a sub-image read through row length and skips
+    store = gl.createTexture()
+    gl.bindTexture(gl.TEXTURE_2D, store)
+    gl.texStorage2D(gl.TEXTURE_2D, 2, gl.RGBA8, 2, 2)
+    big = (rng.random((4, 5, 4)) * 255).astype(np.uint8)
+    gl.pixelStorei(gl.UNPACK_ROW_LENGTH, 5)
+    gl.pixelStorei(gl.UNPACK_SKIP_PIXELS, 2)
+    gl.pixelStorei(gl.UNPACK_SKIP_ROWS, 1)
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, 2, 2, gl.RGBA, gl.UNSIGNED_BYTE, big)
+    gl.getError()
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, 2, 2, 0, gl.RGBA, gl.UNSIGNED_BYTE, None)
+    gl.getError()  # INVALID_OPERATION: immutable
+    gl.pixelStorei(gl.UNPACK_ROW_LENGTH, 0)
+    gl.pixelStorei(gl.UNPACK_SKIP_PIXELS, 0)
+    gl.pixelStorei(gl.UNPACK_SKIP_ROWS, 0)
+    textures.append(store)
+    # from a pixel unpack buffer, at a byte offset
+    pbo = gl.createBuffer()
+    gl.bindBuffer(gl.PIXEL_UNPACK_BUFFER, pbo)
+    gl.bufferData(gl.PIXEL_UNPACK_BUFFER, (rng.random(32) * 255).astype(np.uint8), gl.STATIC_DRAW)
+    from_pbo = gl.createTexture()
+    gl.bindTexture(gl.TEXTURE_2D, from_pbo)
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, 2, 2, 0, gl.RGBA, gl.UNSIGNED_BYTE, 12)
+    gl.getError()
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, 2, 2, 0, gl.RGBA, gl.UNSIGNED_BYTE, 20)
+    gl.getError()  # INVALID_OPERATION: the buffer is too small from offset 20
+    gl.bindBuffer(gl.PIXEL_UNPACK_BUFFER, None)
+    textures.append(from_pbo)
+    gl.clearColor(0.2, 0.2, 0.2, 1)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    _textured_quads(gl, prog, textures)
+    gl.getError()
+
+
 @dataclass
 class Scene:
     fn: Any
@@ -307,6 +388,7 @@ SCENES: dict[str, Scene] = {
     "blits": Scene(blits, 1, "LINEAR blit weights round, <= 1"),
     "multisample_resolve": Scene(multisample_resolve, 0, "whole-pixel coverage: exact"),
     "uniforms": Scene(uniforms, 0, "exact"),
+    "sized_textures": Scene(sized_textures, 1, "unorm8 rounding of sampled float texels, <= 1"),
 }
 
 
