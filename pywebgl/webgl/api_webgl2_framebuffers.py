@@ -30,7 +30,7 @@ from pywebgl.webgl import enums_webgl2 as E2
 from pywebgl.webgl import formats_webgl2 as F2
 from pywebgl.webgl import validate as V
 from pywebgl.webgl.memory import storage_bytes
-from pywebgl.webgl.objects import Attachment, WebGLFramebuffer, WebGLTexture
+from pywebgl.webgl.objects import Attachment, TextureLevel, WebGLFramebuffer, WebGLTexture
 
 READ_FORMATS = frozenset({E.ALPHA, E.RGB, E.RGBA, E2.RED, E2.RG, E2.RED_INTEGER,
                           E2.RG_INTEGER, E2.RGB_INTEGER, E2.RGBA_INTEGER})
@@ -128,8 +128,7 @@ class Webgl2FramebufferAPI:
 
     def framebufferTextureLayer(self: Any, target: int, attachment: int,
                                 texture: WebGLTexture | None, level: int, layer: int) -> None:
-        """ES 3.0.6 section 4.4.2.4: one layer of a 3D or 2D-array texture.  pywebgl has no
-        such textures yet, so any texture is INVALID_OPERATION (not 3D / 2D array)."""
+        """ES 3.0.6 section 4.4.2.4: one layer of a 3D or 2D-array texture level."""
         fn = "framebufferTextureLayer"
         if texture is not None and not isinstance(texture, WebGLTexture):
             raise TypeError(f"{fn}: texture must be a WebGLTexture or None")
@@ -145,10 +144,18 @@ class Webgl2FramebufferAPI:
             return
         if not self._check_object(texture, WebGLTexture, "texture", bind=True):
             return
-        if V.to_int(level) < 0 or V.to_int(layer) < 0:
-            self._error(E.INVALID_VALUE, f"{fn}: negative level/layer")
+        lvl, lay = V.to_int(level), V.to_int(layer)
+        if texture._target not in (E2.TEXTURE_3D, E2.TEXTURE_2D_ARRAY):
+            self._error(E.INVALID_OPERATION, f"{fn}: texture is not a 3D or 2D array texture")
             return
-        self._error(E.INVALID_OPERATION, f"{fn}: texture is not a 3D or 2D array texture")
+        three_d = texture._target == E2.TEXTURE_3D
+        size = limits.MAX_3D_TEXTURE_SIZE if three_d else limits.MAX_TEXTURE_SIZE
+        layers = limits.MAX_3D_TEXTURE_SIZE if three_d else limits.MAX_ARRAY_TEXTURE_LAYERS
+        if lvl < 0 or lvl > V.max_level(size) or lay < 0 or lay >= layers:
+            self._error(E.INVALID_VALUE, f"{fn}: level/layer out of range")
+            return
+        for point in points:
+            fb._attachments[point] = Attachment(texture, texture._target, lvl, lay)
 
     def checkFramebufferStatus(self: Any, target: int) -> int:
         ok, fb = self._bound_framebuffer(target, "checkFramebufferStatus")
@@ -209,7 +216,7 @@ class Webgl2FramebufferAPI:
             if p == E.FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE:
                 return 0 if att.tex_target == E.TEXTURE_2D else att.tex_target
             if p == E2.FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER:
-                return 0
+                return att.layer or 0
         self._error(E.INVALID_ENUM, f"{fn}: pname")
         return None
 
@@ -477,7 +484,7 @@ def fbo_target(fb: WebGLFramebuffer, exts: Any, *, reading: bool = False) -> Ren
             continue
         obj = att.obj
         if isinstance(obj, WebGLTexture):
-            lv = obj._level(att.tex_target, att.level)
+            lv = _layer_of(obj._level(att.tex_target, att.level), att.layer)
             if point == E.DEPTH_ATTACHMENT:
                 bits16 = lv.internal_format == E.DEPTH_COMPONENT16 or lv.type == E.UNSIGNED_SHORT
                 depth, depth_bits = lv.data, (16 if bits16 else 24)
@@ -514,5 +521,15 @@ def _color_attachment(att: Attachment, exts: Any) -> ColorAttachment:
     fmt = F2.color_format_of(att, exts)
     obj = att.obj
     if isinstance(obj, WebGLTexture):
-        return ColorAttachment(obj._level(att.tex_target, att.level).data, fmt)
+        lv = _layer_of(obj._level(att.tex_target, att.level), att.layer)
+        return ColorAttachment(lv.data, fmt)
     return ColorAttachment(obj._color, fmt)
+
+
+def _layer_of(lv: Any, layer: int | None) -> Any:
+    """A level, or one layer of a 3D / array level as a level of its own (views)."""
+    if layer is None:
+        return lv
+    stencil = None if lv.stencil is None else lv.stencil[layer]
+    return TextureLevel(lv.width, lv.height, lv.internal_format, lv.type, lv.data[layer],
+                        stencil)

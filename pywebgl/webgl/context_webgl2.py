@@ -12,6 +12,7 @@ context never shows them.  The entry points WebGL 2 adds are mixins, one per spe
                              invalidation, getInternalformatParameter
     api_webgl2_textures.py   sized formats, texStorage2D, ES 3.0 texture parameters, pixel
                              store, PIXEL_UNPACK_BUFFER uploads
+    api_textures3d.py        TEXTURE_3D / TEXTURE_2D_ARRAY images
     blit.py                  blitFramebuffer
     api_webgl2_programs.py   uniform*ui, non-square / transposed matrices, srcOffset forms,
                              getFragDataLocation, uniform-block queries
@@ -33,6 +34,7 @@ from typing import Any
 
 from pywebgl import limits
 from pywebgl.webgl import idl
+from pywebgl.webgl.api_textures3d import Texture3DAPI
 from pywebgl.webgl.api_webgl2_buffers import Webgl2BufferAPI
 from pywebgl.webgl.api_webgl2_draw import Webgl2DrawAPI
 from pywebgl.webgl.api_webgl2_framebuffers import Webgl2FramebufferAPI
@@ -75,6 +77,7 @@ class WebGL2RenderingContext(
     Webgl2DrawAPI,
     Webgl2FramebufferAPI,
     Webgl2TextureAPI,
+    Texture3DAPI,
     BlitAPI,
     Webgl2ProgramAPI,
     Webgl2ParameterAPI,

@@ -97,7 +97,15 @@ def attachment_size(att: Any) -> tuple[int, int] | None:
 
 
 def _image(att: Any) -> tuple:
-    return id(att.obj), att.tex_target, att.level
+    return id(att.obj), att.tex_target, att.level, att.layer
+
+
+def layer_missing(att: Any) -> bool:
+    """A framebufferTextureLayer attachment whose layer the level does not have."""
+    if att.layer is None:
+        return False
+    lv = att.obj._level(att.tex_target, att.level)
+    return lv is None or att.layer >= lv.depth
 
 
 def framebuffer_status(fb: Any, exts: Any) -> int:
@@ -111,7 +119,7 @@ def framebuffer_status(fb: Any, exts: Any) -> int:
     sizes, samples = [], set()
     for point, att in atts.items():
         size = attachment_size(att)
-        if size is None or size[0] == 0 or size[1] == 0:
+        if size is None or size[0] == 0 or size[1] == 0 or layer_missing(att):
             return E.FRAMEBUFFER_INCOMPLETE_ATTACHMENT
         depth, stencil = depth_stencil_of(att, exts)
         if point == E.DEPTH_ATTACHMENT and not depth:

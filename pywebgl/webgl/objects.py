@@ -149,6 +149,7 @@ class Attachment:
     obj: WebGLTexture | WebGLRenderbuffer
     tex_target: int = 0  # TEXTURE_2D or a cube face (textures only)
     level: int = 0
+    layer: int | None = None  # WebGL 2 framebufferTextureLayer: the layer of a 3D / array level
 
 
 class WebGLFramebuffer(WebGLObject):
