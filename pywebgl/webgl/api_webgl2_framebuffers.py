@@ -32,13 +32,6 @@ from pywebgl.webgl import validate as V
 from pywebgl.webgl.memory import storage_bytes
 from pywebgl.webgl.objects import Attachment, TextureLevel, WebGLFramebuffer, WebGLTexture
 
-READ_FORMATS = frozenset({E.ALPHA, E.RGB, E.RGBA, E2.RED, E2.RG, E2.RED_INTEGER,
-                          E2.RG_INTEGER, E2.RGB_INTEGER, E2.RGBA_INTEGER})
-READ_TYPES = frozenset({E.UNSIGNED_BYTE, E.BYTE, E.UNSIGNED_SHORT, E.SHORT, E.UNSIGNED_INT,
-                        E.INT, E.FLOAT, E2.HALF_FLOAT, E.UNSIGNED_SHORT_5_6_5,
-                        E.UNSIGNED_SHORT_4_4_4_4, E.UNSIGNED_SHORT_5_5_5_1,
-                        E2.UNSIGNED_INT_2_10_10_10_REV, E2.UNSIGNED_INT_10F_11F_11F_REV,
-                        E2.UNSIGNED_INT_5_9_9_9_REV})
 FRAMEBUFFER_TARGETS = (E.FRAMEBUFFER, E2.DRAW_FRAMEBUFFER, E2.READ_FRAMEBUFFER)
 _DEPTH_POINTS = (E.DEPTH_ATTACHMENT, E.STENCIL_ATTACHMENT, E.DEPTH_STENCIL_ATTACHMENT)
 
@@ -304,36 +297,6 @@ class Webgl2FramebufferAPI:
     def copyTexSubImage2D(self: Any, *args: Any) -> None:
         with self._reading():
             super().copyTexSubImage2D(*args)  # type: ignore[misc]
-
-    def readPixels(self: Any, x: int, y: int, width: int, height: int, format: int,  # noqa: A002
-                   type: int, pixels: Any = None) -> Any:  # noqa: A002
-        """readPixels from the read framebuffer's read buffer (ES 3.0.6 section 4.3.1):
-        RGBA/UNSIGNED_BYTE from a fixed-point buffer, RGBA/FLOAT from a float one
-        (EXT_color_buffer_float); other valid enums are INVALID_OPERATION; no read buffer
-        (NONE) is INVALID_OPERATION."""
-        fmt, ty = V.to_int(format), V.to_int(type)
-        if fmt not in READ_FORMATS or ty not in READ_TYPES:
-            self._error(E.INVALID_ENUM, "readPixels: format/type")
-            return None
-        with self._reading():
-            target = self._framebuffer_target("readPixels")
-            if target is None:
-                return None
-            if target.color is None:
-                self._error(E.INVALID_OPERATION, "readPixels: no read buffer")
-                return None
-            if self._reads_float():
-                if (fmt, ty) != (E.RGBA, E.FLOAT):
-                    self._error(E.INVALID_OPERATION, "readPixels: a float buffer reads as "
-                                "RGBA/FLOAT")
-                    return None
-                xi, yi, w, h = (V.to_int(v) for v in (x, y, width, height))
-                return self._read_pixels_float(xi, yi, w, h, fmt, ty, pixels)
-            if (fmt, ty) != (E.RGBA, E.UNSIGNED_BYTE):
-                self._error(E.INVALID_OPERATION, "readPixels: a fixed-point buffer reads as "
-                            "RGBA/UNSIGNED_BYTE")
-                return None
-            return super().readPixels(x, y, width, height, format, type, pixels)  # type: ignore[misc]
 
     def readBuffer(self: Any, src: int) -> None:
         s = V.to_int(src)

@@ -424,6 +424,46 @@ class Webgl2TextureAPI:
         tex._immutable_levels = n
         tex._max_level = max(tex._max_level, 0)
 
+    def generateMipmap(self: Any, target: int) -> None:
+        """ES 3.0.6 section 3.8.10: levels base+1.. from the base level, for an unsized
+        format or a sized one that is colour-renderable and filterable; NPOT sizes halve to
+        their floor.  3D / 2D-array textures: not implemented yet (INVALID_OPERATION)."""
+        fn = "generateMipmap"
+        tex = self._texture_for_target(target, fn)
+        if tex is None:
+            return
+        if tex._target in LAYERED:
+            self._error(E.INVALID_OPERATION, f"{fn}: 3D and 2D-array mipmaps are not "
+                        "implemented yet")
+            return
+        base = tex._faces[0].get(0)
+        sized = None if base is None else T2.lookup(base.internal_format)
+        if sized is None:
+            super().generateMipmap(target)  # type: ignore[misc]
+            return
+        float_ok = sized.kind == "float" and "EXT_color_buffer_float" in self._enabled_extensions
+        if base.internal_format not in T2.MIPMAPPABLE and not (float_ok and sized.filter == "yes"):
+            self._error(E.INVALID_OPERATION, f"{fn}: the format is not colour-renderable and "
+                        "filterable")
+            return
+        if any(face.get(0) is None for face in tex._faces):
+            self._error(E.INVALID_OPERATION, f"{fn}: level 0 not defined")
+            return
+        from pywebgl.webgl.api_textures import _box_halve
+        from pywebgl.webgl.texel_formats import halve_float_level
+
+        self._flush_renderer()
+        last = tex._immutable_levels or max(base.width, base.height).bit_length()
+        for face in tex._faces:
+            img = face[0].data
+            for k in range(1, last):
+                if sized.kind == "float":
+                    img = T2.round_float(halve_float_level(img, E.FLOAT), sized.rounding)
+                else:
+                    img = _box_halve(img)
+                face[k] = TextureLevel(img.shape[1], img.shape[0], base.internal_format,
+                                       base.type, img)
+
     def copyTexImage2D(self: Any, target: int, level: int, internalformat: int, *args: Any
                        ) -> None:
         tex = None

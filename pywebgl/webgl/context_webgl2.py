@@ -13,6 +13,7 @@ context never shows them.  The entry points WebGL 2 adds are mixins, one per spe
     api_webgl2_textures.py   sized formats, texStorage2D, ES 3.0 texture parameters, pixel
                              store, PIXEL_UNPACK_BUFFER uploads
     api_textures3d.py        TEXTURE_3D / TEXTURE_2D_ARRAY images
+    read_pixels_webgl2.py    readPixels: read buffer, PIXEL_PACK_BUFFER, PACK_* parameters
     blit.py                  blitFramebuffer
     api_webgl2_programs.py   uniform*ui, non-square / transposed matrices, srcOffset forms,
                              getFragDataLocation, uniform-block queries
@@ -48,6 +49,7 @@ from pywebgl.webgl.formats_webgl2 import WEBGL2
 from pywebgl.webgl.objects_webgl2 import WebGLTransformFeedback
 from pywebgl.webgl.parameters_webgl2 import Webgl2ParameterAPI
 from pywebgl.webgl.queries import QueryAPI
+from pywebgl.webgl.read_pixels_webgl2 import Webgl2ReadPixelsAPI
 from pywebgl.webgl.samplers import SamplerAPI
 from pywebgl.webgl.state_webgl2 import (
     IndexedBinding,
@@ -75,6 +77,7 @@ class WebGL2RenderingContext(
     WebGL2Constants,
     Webgl2BufferAPI,
     Webgl2DrawAPI,
+    Webgl2ReadPixelsAPI,
     Webgl2FramebufferAPI,
     Webgl2TextureAPI,
     Texture3DAPI,

@@ -134,6 +134,12 @@ VIEW_TYPES = {**{t: np.dtype(d) for t, d in ELEMENTS.items()},
               E2.FLOAT_32_UNSIGNED_INT_24_8_REV: None}  # no view (null data only)
 
 
+# ES 3.0.6 section 3.8.10: sized formats generateMipmap takes (colour-renderable and
+# filterable without extensions)
+MIPMAPPABLE = frozenset({E2.R8, E2.RG8, E2.RGB8, E2.RGBA8, E.RGB565, E.RGBA4, E.RGB5_A1,
+                         E2.RGB10_A2, E2.SRGB8_ALPHA8})
+
+
 def lookup(internalformat: int) -> TextureFormat | None:
     return SIZED.get(internalformat)
 
@@ -147,8 +153,9 @@ def bytes_per_pixel(fmt: int, gl_type: int) -> int:
 
 
 def format_type_error(internalformat: int, fmt: int, gl_type: int) -> int:
-    """0, or the error texImage* records: INVALID_ENUM for an unknown format, type or
-    internal format, INVALID_OPERATION for a combination table 3.2 / 3.13 does not list."""
+    """0, or the error texImage* records: INVALID_ENUM for an unknown format or type,
+    INVALID_VALUE for an unknown internal format (ES 3.0.6 section 3.8.3, as Chromium),
+    INVALID_OPERATION for a combination table 3.2 / 3.13 does not list."""
     if fmt not in FORMATS or gl_type not in TYPES:
         return E.INVALID_ENUM
     sized = SIZED.get(internalformat)
@@ -156,7 +163,7 @@ def format_type_error(internalformat: int, fmt: int, gl_type: int) -> int:
         return 0 if sized.format == fmt and gl_type in sized.types else E.INVALID_OPERATION
     if internalformat in UNSIZED:
         return 0 if internalformat == fmt and gl_type in UNSIZED[fmt] else E.INVALID_OPERATION
-    return E.INVALID_ENUM
+    return E.INVALID_VALUE
 
 
 def stored_kind(internalformat: int) -> str:

@@ -219,11 +219,87 @@ def framebuffer_errors(gl: Any) -> None:
     )
 
 
+def texture_errors(gl: Any) -> None:
+    t2, t3, ta = gl.createTexture(), gl.createTexture(), gl.createTexture()
+    u8, f32 = np.zeros(64, np.uint8), np.zeros(64, np.float32)
+    gl.bindTexture(gl.TEXTURE_2D, t2)
+    tex2d = [
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.R8, 2, 2, 0, gl.RED, gl.UNSIGNED_BYTE, u8),
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.R8, 2, 2, 0, gl.RED, gl.FLOAT, f32),  # bad type
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.R8, 2, 2, 0, gl.RG, gl.UNSIGNED_BYTE, u8),
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.RGBA16F, 2, 2, 0, gl.RGBA, gl.HALF_FLOAT,
+         np.zeros(64, np.uint16)),
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.RGBA16F, 2, 2, 0, gl.RGBA, gl.HALF_FLOAT, f32),
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.RGBA32F, 2, 2, 0, gl.RGBA, gl.FLOAT, f32),
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.RGBA, 2, 2, 0, gl.RGBA, gl.FLOAT, f32),
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.RGBA8UI, 2, 2, 0, gl.RGBA_INTEGER,
+         gl.UNSIGNED_BYTE, u8),
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.RGBA8UI, 2, 2, 0, gl.RGBA, gl.UNSIGNED_BYTE, u8),
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.DEPTH_COMPONENT24, 2, 2, 0, gl.DEPTH_COMPONENT,
+         gl.UNSIGNED_INT, np.zeros(16, np.uint32)),
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.DEPTH24_STENCIL8, 2, 2, 0, gl.DEPTH_STENCIL,
+         gl.UNSIGNED_INT_24_8, None),
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.RGB9_E5, 2, 2, 0, gl.RGB,
+         gl.UNSIGNED_INT_5_9_9_9_REV, np.zeros(4, np.uint32)),
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.RGBA8, 2, 2, 0, gl.RGBA, gl.UNSIGNED_BYTE,
+         np.zeros(8, np.uint8)),  # too small
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.RGBA8, 2, 2, 0, gl.RGBA, gl.UNSIGNED_BYTE, u8, 60),
+        ("texImage2D", gl.TEXTURE_2D, 0, 0x1234, 2, 2, 0, gl.RGBA, gl.UNSIGNED_BYTE, u8),
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.RGBA8, 2, 2, 0, gl.RGBA, gl.UNSIGNED_BYTE, 0),
+        ("texImage2D", gl.TEXTURE_2D, 1, gl.RGBA8, 3, 5, 0, gl.RGBA, gl.UNSIGNED_BYTE, None),
+        ("texSubImage2D", gl.TEXTURE_2D, 1, 0, 0, 3, 5, gl.RGBA, gl.UNSIGNED_BYTE,
+         np.zeros(60, np.uint8)),
+        ("texSubImage2D", gl.TEXTURE_2D, 1, 0, 0, 1, 1, gl.RGBA, gl.FLOAT, f32),
+        ("pixelStorei", gl.UNPACK_ROW_LENGTH, -1),
+        ("pixelStorei", gl.UNPACK_SKIP_IMAGES, 2),
+        ("pixelStorei", gl.UNPACK_SKIP_IMAGES, 0),
+        ("texParameteri", gl.TEXTURE_2D, gl.TEXTURE_BASE_LEVEL, -1),
+        ("texParameteri", gl.TEXTURE_2D, gl.TEXTURE_MAX_LEVEL, 5),
+        ("texParameterf", gl.TEXTURE_2D, gl.TEXTURE_MIN_LOD, 2.5),
+        ("texParameteri", gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.LINEAR),
+        ("texParameteri", gl.TEXTURE_2D, gl.TEXTURE_WRAP_R, gl.CLAMP_TO_EDGE),
+        ("getTexParameter", gl.TEXTURE_2D, gl.TEXTURE_IMMUTABLE_FORMAT),
+        ("texStorage2D", gl.TEXTURE_2D, 2, gl.RGBA, 4, 4),  # unsized
+        ("texStorage2D", gl.TEXTURE_2D, 4, gl.RGBA8, 4, 4),  # too many levels
+        ("texStorage2D", gl.TEXTURE_2D, 0, gl.RGBA8, 4, 4),
+        ("texStorage2D", gl.TEXTURE_2D, 3, gl.RGBA8, 4, 4),
+        ("texStorage2D", gl.TEXTURE_2D, 1, gl.RGBA8, 4, 4),  # immutable already
+        ("texImage2D", gl.TEXTURE_2D, 0, gl.RGBA8, 4, 4, 0, gl.RGBA, gl.UNSIGNED_BYTE, None),
+        ("texSubImage2D", gl.TEXTURE_2D, 2, 0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE,
+         np.zeros(4, np.uint8)),
+        ("copyTexImage2D", gl.TEXTURE_2D, 0, gl.RGBA, 0, 0, 2, 2, 0),
+        ("generateMipmap", gl.TEXTURE_2D),
+        ("bindTexture", gl.TEXTURE_3D, t2),  # a 2D texture
+        ("bindTexture", gl.TEXTURE_3D, t3),
+        ("texImage3D", gl.TEXTURE_3D, 0, gl.RGBA8, 2, 2, 2, 0, gl.RGBA, gl.UNSIGNED_BYTE,
+         np.zeros(32, np.uint8)),
+        ("texImage3D", gl.TEXTURE_3D, 0, gl.DEPTH_COMPONENT16, 2, 2, 2, 0, gl.DEPTH_COMPONENT,
+         gl.UNSIGNED_SHORT, None),  # depth in 3D
+        ("texImage3D", gl.TEXTURE_3D, 0, gl.RGBA8, 2, 2, 4096, 0, gl.RGBA, gl.UNSIGNED_BYTE,
+         None),  # depth past MAX_3D_TEXTURE_SIZE
+        ("texSubImage3D", gl.TEXTURE_3D, 0, 0, 0, 1, 2, 2, 1, gl.RGBA, gl.UNSIGNED_BYTE,
+         np.zeros(16, np.uint8)),
+        ("texSubImage3D", gl.TEXTURE_3D, 0, 0, 0, 2, 2, 2, 1, gl.RGBA, gl.UNSIGNED_BYTE,
+         np.zeros(16, np.uint8)),  # past the depth
+        ("texStorage3D", gl.TEXTURE_3D, 3, gl.RGBA8, 4, 4, 1),
+        ("copyTexSubImage3D", gl.TEXTURE_3D, 0, 0, 0, 0, 0, 0, 2, 2),
+        ("copyTexSubImage3D", gl.TEXTURE_3D, 0, 0, 0, 1, 0, 0, 2, 2),  # no such layer
+        ("bindTexture", gl.TEXTURE_2D_ARRAY, ta),
+        ("texStorage3D", gl.TEXTURE_2D_ARRAY, 3, gl.R32F, 4, 4, 5),
+        ("texStorage3D", gl.TEXTURE_2D_ARRAY, 3, gl.R32F, 4, 4, 5),
+        ("texSubImage3D", gl.TEXTURE_2D_ARRAY, 1, 0, 0, 4, 2, 2, 1, gl.RED, gl.FLOAT, f32),
+        ("copyTexSubImage3D", gl.TEXTURE_2D_ARRAY, 0, 0, 0, 0, 0, 0, 2, 2),  # float <- fixed
+        ("getTexParameter", gl.TEXTURE_2D_ARRAY, gl.TEXTURE_IMMUTABLE_LEVELS),
+    ]
+    _checked(gl, *tex2d)
+
+
 SCENES: dict[str, Scene] = {
     "buffer_errors": Scene(buffer_errors, 0, "exact"),
     "draw_state_errors": Scene(draw_state_errors, 0, "exact"),
     "object_errors": Scene(object_errors, 0, "exact"),
     "framebuffer_errors": Scene(framebuffer_errors, 0, "exact"),
+    "texture_errors": Scene(texture_errors, 0, "exact"),
 }
 
 

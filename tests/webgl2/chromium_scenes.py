@@ -374,6 +374,46 @@ def sized_textures(gl: Any) -> None:
     gl.getError()
 
 
+def pack_parameters(gl: Any) -> None:
+    """readPixels through PACK_ROW_LENGTH / SKIP_PIXELS / SKIP_ROWS / ALIGNMENT and a
+    dstOffset, partly outside the framebuffer; a float read buffer read as RGBA/FLOAT."""
+    build_program(gl, COLOR_VS, COLOR_FS, attributes=["aPosition", "aOffset", "aColor"],
+                  check=False)
+    _array(gl, 0, [-5, -5, 5, -5, -5, 5], 2)
+    _array(gl, 2, [[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1]], 4)
+    gl.vertexAttrib2f(1, 0.0, 0.0)
+    gl.clearColor(0.25, 0.5, 0.75, 1)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    gl.pixelStorei(gl.PACK_ROW_LENGTH, 9)
+    gl.pixelStorei(gl.PACK_SKIP_PIXELS, 2)
+    gl.pixelStorei(gl.PACK_SKIP_ROWS, 1)
+    gl.pixelStorei(gl.PACK_ALIGNMENT, 8)
+    out = np.full(600, 7, np.uint8)
+    gl.readPixels(-2, 28, 6, 6, gl.RGBA, gl.UNSIGNED_BYTE, out, 5)
+    gl.getError()
+    gl.readPixels(0, 0, 6, 6, gl.RGBA, gl.UNSIGNED_BYTE, np.zeros(10, np.uint8))
+    gl.getError()  # INVALID_OPERATION: the view is too small
+    gl.readPixels(0, 0, 2, 2, gl.RGBA, gl.FLOAT, np.zeros(64, np.float32))
+    gl.getError()  # INVALID_OPERATION: a fixed-point buffer reads as UNSIGNED_BYTE
+    gl.readPixels(0, 0, 2, 2, gl.RGBA, gl.UNSIGNED_BYTE, np.zeros(64, np.uint16))
+    gl.getError()  # INVALID_OPERATION: view type
+    gl.readPixels(0, 0, 2, 2, gl.RGBA, 0x1234, np.zeros(64, np.uint8))
+    gl.getError()  # INVALID_ENUM
+    for name in ("PACK_ROW_LENGTH", "PACK_SKIP_PIXELS", "PACK_SKIP_ROWS"):
+        gl.pixelStorei(getattr(gl, name), 0)
+    gl.pixelStorei(gl.PACK_ALIGNMENT, 4)
+    gl.getExtension("EXT_color_buffer_float")
+    fb = gl.createFramebuffer()
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb)
+    rb = _color_rb(gl, gl.RGBA32F, 4, 4)
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, rb)
+    gl.clearBufferfv(gl.COLOR, 0, np.array([-1.5, 0.25, 3.0, 0.5], np.float32))
+    gl.readPixels(1, 1, 2, 2, gl.RGBA, gl.FLOAT, np.zeros(16, np.float32))
+    gl.getError()
+    gl.bindFramebuffer(gl.FRAMEBUFFER, None)
+
+
 @dataclass
 class Scene:
     fn: Any
@@ -389,6 +429,7 @@ SCENES: dict[str, Scene] = {
     "multisample_resolve": Scene(multisample_resolve, 0, "whole-pixel coverage: exact"),
     "uniforms": Scene(uniforms, 0, "exact"),
     "sized_textures": Scene(sized_textures, 1, "unorm8 rounding of sampled float texels, <= 1"),
+    "pack_parameters": Scene(pack_parameters, 0, "exact"),
 }
 
 

@@ -25,6 +25,7 @@ EXPECTED_ERRORS = {
     "multisample_resolve": [0, 0x0502],
     "uniforms": [0, 0, 0x0502, 0x0502, 0x0501, 0, 0, 0],
     "sized_textures": [0] * 14 + [0x0502, 0, 0x0502, 0],
+    "pack_parameters": [0, 0x0502, 0x0502, 0x0502, 0x0500, 0],
 }
 
 
