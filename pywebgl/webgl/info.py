@@ -62,11 +62,46 @@ def _fmt(value: Any) -> str:
     return str(value)
 
 
-def report() -> str:
-    """The text ``pywebgl info`` prints, queried from a freshly created context."""
+# the limits a WebGL 2 context adds (``pywebgl info --webgl2``)
+_WEBGL2_LIMITS = (
+    "MAX_3D_TEXTURE_SIZE",
+    "MAX_ARRAY_TEXTURE_LAYERS",
+    "MAX_DRAW_BUFFERS",
+    "MAX_COLOR_ATTACHMENTS",
+    "MAX_SAMPLES",
+    "MAX_ELEMENT_INDEX",
+    "MAX_ELEMENTS_VERTICES",
+    "MAX_ELEMENTS_INDICES",
+    "MAX_TEXTURE_LOD_BIAS",
+    "MIN_PROGRAM_TEXEL_OFFSET",
+    "MAX_PROGRAM_TEXEL_OFFSET",
+    "MAX_VERTEX_UNIFORM_COMPONENTS",
+    "MAX_FRAGMENT_UNIFORM_COMPONENTS",
+    "MAX_VARYING_COMPONENTS",
+    "MAX_VERTEX_OUTPUT_COMPONENTS",
+    "MAX_FRAGMENT_INPUT_COMPONENTS",
+    "MAX_VERTEX_UNIFORM_BLOCKS",
+    "MAX_FRAGMENT_UNIFORM_BLOCKS",
+    "MAX_COMBINED_UNIFORM_BLOCKS",
+    "MAX_UNIFORM_BUFFER_BINDINGS",
+    "MAX_UNIFORM_BLOCK_SIZE",
+    "UNIFORM_BUFFER_OFFSET_ALIGNMENT",
+    "MAX_COMBINED_VERTEX_UNIFORM_COMPONENTS",
+    "MAX_COMBINED_FRAGMENT_UNIFORM_COMPONENTS",
+    "MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS",
+    "MAX_TRANSFORM_FEEDBACK_SEPARATE_ATTRIBS",
+    "MAX_TRANSFORM_FEEDBACK_SEPARATE_COMPONENTS",
+    "MAX_SERVER_WAIT_TIMEOUT",
+    "MAX_CLIENT_WAIT_TIMEOUT_WEBGL",
+)
+
+
+def report(webgl2: bool = False) -> str:
+    """The text ``pywebgl info`` prints, queried from a freshly created context (a WebGL 2
+    one with ``webgl2``: its strings, the limits it adds and its extension list)."""
     from pywebgl.webgl.canvas import Canvas
 
-    gl = Canvas(1, 1).getContext("webgl")
+    gl = Canvas(1, 1).getContext("webgl2" if webgl2 else "webgl")
     assert gl is not None
     lines = [f"{name}: {gl.getParameter(getattr(E, name))}" for name in _STRINGS]
     lines.append(f"renderer backend: {type(gl.renderer).__name__}")
@@ -74,6 +109,11 @@ def report() -> str:
     lines.append("limits:")
     width = max(len(n) for n in _LIMITS)
     lines.extend(f"  {n:<{width}}  {_fmt(gl.getParameter(getattr(E, n)))}" for n in _LIMITS)
+    if webgl2:
+        lines.append("limits WebGL 2 adds:")
+        width = max(len(n) for n in _WEBGL2_LIMITS)
+        lines.extend(f"  {n:<{width}}  {_fmt(gl.getParameter(getattr(gl, n)))}"
+                     for n in _WEBGL2_LIMITS)
     lines.append("implementation limits (pywebgl):")
     own = implementation_limits()
     width = max(len(n) for n, _ in own)
@@ -158,11 +198,13 @@ def rasterizer_path() -> str:
 
 
 def _run(args: argparse.Namespace) -> int:
-    print(report())
+    print(report(webgl2=getattr(args, "webgl2", False)))
     return 0
 
 
 def add_parser(subparsers: Any) -> None:
     """Register ``info`` on the CLI's subparsers."""
     p = subparsers.add_parser("info", help="print the WebGL context's strings, limits, extensions")
+    p.add_argument("--webgl2", action="store_true",
+                   help="report a WebGL 2 context (getContext('webgl2')) instead")
     p.set_defaults(func=_run)
