@@ -295,6 +295,17 @@ class SoftwareRenderer:
             raise exc
         report(exc)
 
+    def transform_feedback_vertices(self, call: DrawCall) -> tuple[np.ndarray, ...]:
+        """The vertex shader's outputs for ``call``'s vertices in draw order, instance major
+        (WebGL 2 transform feedback captures them): float32 positions (k, 4), the packed
+        varyings (k, V) and point sizes (k,) (ones when the shader writes none)."""
+        self.flush()
+        vb = shade_vertices(call, self.make_samplers(call.textures))
+        rows = vb.elements
+        sizes = np.ones(rows.shape[0], np.float32) if vb.point_size is None else (
+            vb.point_size[rows])
+        return vb.position[rows].astype(np.float32), vb.varyings[rows], sizes
+
     def _draw(self, call: DrawCall) -> None:
         target = call.target
         if target is None or call.count <= 0 or call.instance_count <= 0:

@@ -439,8 +439,13 @@ class DrawAPI:
             on_timeout=timeout_handler(self, getattr(self._program.current, "_id", 0),
                                        self._draw_counter),
         )
+        self._dispatch_draw(call)
+
+    def _dispatch_draw(self: Any, call: DrawCall) -> None:
+        """Hand a validated draw to the renderer (a WebGL 2 context captures transform
+        feedback and honours RASTERIZER_DISCARD here: transform_feedback.py)."""
         self.renderer.draw(call)
-        self._mark_default_dirty(target)
+        self._mark_default_dirty(call.target)
 
     # -- readPixels -------------------------------------------------------------------------
     def readPixels(

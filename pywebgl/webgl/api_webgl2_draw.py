@@ -175,12 +175,6 @@ class Webgl2DrawAPI:
             return self._misc2.rasterizer_discard
         return super().isEnabled(cap)  # type: ignore[misc]
 
-    def _submit_draw(self: Any, prepared: tuple, mode: int, count: int, **kw: Any) -> None:
-        if self._misc2.rasterizer_discard:  # primitives end before rasterization
-            self._draw_counter += 1
-            return
-        super()._submit_draw(prepared, mode, count, **kw)  # type: ignore[misc]
-
     def clear(self: Any, mask: int) -> None:
         if self._misc2.rasterizer_discard:  # ES 3.0.6 section 4.2.3: clears are discarded
             m = V.to_int(mask, "mask")

@@ -186,7 +186,7 @@ class Webgl2ProgramAPI:
         if p == E2.TRANSFORM_FEEDBACK_BUFFER_MODE and self._program_ok(program):
             return getattr(program, "_tf_mode", E2.INTERLEAVED_ATTRIBS)
         if p == E2.TRANSFORM_FEEDBACK_VARYINGS and self._program_ok(program):
-            return 0  # no transform feedback varyings without capture (see the README)
+            return len(getattr(program, "_tf_varyings", []))
         return super().getProgramParameter(program, pname)  # type: ignore[misc]
 
 

@@ -21,6 +21,7 @@ context never shows them.  The entry points WebGL 2 adds are mixins, one per spe
     samplers.py              sampler objects
     queries.py               occlusion and transform-feedback queries
     sync.py                  fence syncs
+    transform_feedback.py    transform feedback objects, varyings, capture
 
 WebGL 1 extensions that ES 3.0 made core and whose API rules are the same (vertex arrays,
 instancing, draw buffers' attachment points, 32-bit indices, MIN/MAX blending, mipmap levels
@@ -59,6 +60,7 @@ from pywebgl.webgl.state_webgl2 import (
     Webgl2Units,
 )
 from pywebgl.webgl.sync import SyncAPI
+from pywebgl.webgl.transform_feedback import TransformFeedbackAPI
 
 TF_BINDINGS = limits.MAX_TRANSFORM_FEEDBACK_SEPARATE_ATTRIBS
 CORE_EXTENSIONS = frozenset({
@@ -75,6 +77,7 @@ CORE_EXTENSIONS = frozenset({
 
 class WebGL2RenderingContext(
     WebGL2Constants,
+    TransformFeedbackAPI,
     Webgl2BufferAPI,
     Webgl2DrawAPI,
     Webgl2ReadPixelsAPI,
@@ -106,8 +109,9 @@ class WebGL2RenderingContext(
         self._pending_syncs: list[Any] = []
         # the default transform feedback object (TRANSFORM_FEEDBACK_BINDING null)
         self._transform_feedback_binding: Any = None
-        self._transform_feedback = WebGLTransformFeedback(
+        self._default_transform_feedback = WebGLTransformFeedback(
             None, 0, [IndexedBinding() for _ in range(TF_BINDINGS)])
+        self._transform_feedback = self._default_transform_feedback
 
     def _on_task_boundary(self) -> None:
         """Called by ``timer_queries.task_boundary`` (Canvas.present, the Node event loop)."""

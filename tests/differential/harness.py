@@ -182,6 +182,8 @@ class Recorder:
             return {"o": self._handles[id(value)]}
         if isinstance(value, Img):
             return {"img": self._blob(bytes(value.data)), "w": value.width, "h": value.height}
+        if isinstance(value, (list, tuple)) and value and all(isinstance(v, str) for v in value):
+            return list(value)  # a sequence<DOMString> (transformFeedbackVaryings)
         if isinstance(value, (list, tuple)):
             dtype = np.int32 if name.endswith("iv") else np.float32
             value = np.asarray(value, dtype=dtype)

@@ -414,6 +414,105 @@ def pack_parameters(gl: Any) -> None:
     gl.bindFramebuffer(gl.FRAMEBUFFER, None)
 
 
+TF_VS = """
+attribute vec2 aPosition; varying vec4 vColor;
+void main() {
+  vColor = vec4(aPosition * 0.5 + 0.5, 0.25, 1.0);
+  gl_Position = vec4(aPosition * 0.8, 0.0, 1.0);
+}
+"""
+REPLAY_VS = """
+attribute vec4 aPosition; attribute vec4 aColor; varying vec4 vColor;
+void main() { vColor = aColor; gl_Position = aPosition; }
+"""
+
+
+def transform_feedback(gl: Any) -> None:
+    """Capture triangles (interleaved, then into separate buffers) with RASTERIZER_DISCARD,
+    then draw the captured vertices as TRIANGLES with back faces culled: the captured
+    values, their order and the triangles' winding all show in the pixels."""
+    capture = gl.createProgram()
+    for kind, src in ((gl.VERTEX_SHADER, TF_VS), (gl.FRAGMENT_SHADER, COLOR_FS)):
+        shader = gl.createShader(kind)
+        gl.shaderSource(shader, src)
+        gl.compileShader(shader)
+        gl.attachShader(capture, shader)
+    gl.bindAttribLocation(capture, 0, "aPosition")
+    gl.transformFeedbackVaryings(capture, ["gl_Position", "vColor"], gl.INTERLEAVED_ATTRIBS)
+    gl.linkProgram(capture)
+    replay = build_program(gl, REPLAY_VS, COLOR_FS, attributes=["aPosition", "aColor"],
+                           use=False, check=False)
+    strip = _array(gl, 0, [-1, -1, 0, -1, -1, 0, 0, 0.2, -0.6, 0.8], 2)
+    out = gl.createBuffer()
+    gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, out)
+    gl.bufferData(gl.TRANSFORM_FEEDBACK_BUFFER, 9 * 32, gl.STREAM_COPY)
+    tf = gl.createTransformFeedback()
+    gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, tf)
+    gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, out)
+    gl.useProgram(capture)
+    gl.enable(gl.RASTERIZER_DISCARD)
+    gl.beginTransformFeedback(gl.TRIANGLES)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    gl.drawArrays(gl.TRIANGLES, 1, 4)  # one whole triangle: the fourth vertex is not drawn
+    gl.getError()
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 5)
+    gl.getError()  # INVALID_OPERATION: not the begun primitive mode (ES 3.0)
+    gl.drawElements(gl.TRIANGLES, 3, gl.UNSIGNED_SHORT, 0)
+    gl.getError()  # INVALID_OPERATION (ES 3.0: no indexed draws while capturing)
+    gl.drawArrays(gl.TRIANGLES, 2, 3)
+    gl.getError()
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    gl.getError()  # INVALID_OPERATION: the buffer is full
+    gl.endTransformFeedback()
+    gl.disable(gl.RASTERIZER_DISCARD)
+    gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, None)
+    gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, None)
+    gl.useProgram(replay)
+    gl.bindBuffer(gl.ARRAY_BUFFER, out)
+    gl.vertexAttribPointer(0, 4, gl.FLOAT, False, 32, 0)
+    gl.enableVertexAttribArray(1)
+    gl.vertexAttribPointer(1, 4, gl.FLOAT, False, 32, 16)
+    gl.enable(gl.CULL_FACE)
+    gl.clearColor(0, 0, 0, 1)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.drawArrays(gl.TRIANGLES, 0, 9)
+    gl.getError()
+    _read(gl)
+    # separate buffers: positions and colours of a fan
+    gl.transformFeedbackVaryings(capture, ["vColor", "gl_Position"], gl.SEPARATE_ATTRIBS)
+    gl.linkProgram(capture)
+    colors, positions = gl.createBuffer(), gl.createBuffer()
+    for i, buf in enumerate((colors, positions)):
+        gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, buf)
+        gl.bufferData(gl.TRANSFORM_FEEDBACK_BUFFER, 9 * 16, gl.STREAM_COPY)
+        gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, i, buf)
+    gl.useProgram(capture)
+    gl.bindBuffer(gl.ARRAY_BUFFER, strip)
+    gl.vertexAttribPointer(0, 2, gl.FLOAT, False, 0, 0)
+    gl.disableVertexAttribArray(1)
+    gl.beginTransformFeedback(gl.TRIANGLES)
+    gl.pauseTransformFeedback()
+    gl.drawArrays(gl.TRIANGLE_FAN, 0, 5)  # paused: any mode draws, nothing is recorded
+    gl.resumeTransformFeedback()
+    gl.drawArraysInstanced(gl.TRIANGLES, 1, 3, 3)
+    gl.getError()
+    gl.endTransformFeedback()
+    gl.useProgram(replay)
+    gl.bindBuffer(gl.ARRAY_BUFFER, positions)
+    gl.vertexAttribPointer(0, 4, gl.FLOAT, False, 0, 0)
+    gl.bindBuffer(gl.ARRAY_BUFFER, colors)
+    gl.enableVertexAttribArray(1)
+    gl.vertexAttribPointer(1, 4, gl.FLOAT, False, 0, 0)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.drawArrays(gl.TRIANGLES, 0, 9)
+    gl.getError()  # INVALID_OPERATION: the buffers are bound for transform feedback still
+    gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, None)
+    gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 1, None)
+    gl.drawArrays(gl.TRIANGLES, 0, 9)
+    gl.getError()
+    gl.disable(gl.CULL_FACE)
+
+
 @dataclass
 class Scene:
     fn: Any
@@ -430,6 +529,7 @@ SCENES: dict[str, Scene] = {
     "uniforms": Scene(uniforms, 0, "exact"),
     "sized_textures": Scene(sized_textures, 1, "unorm8 rounding of sampled float texels, <= 1"),
     "pack_parameters": Scene(pack_parameters, 0, "exact"),
+    "transform_feedback": Scene(transform_feedback, 0, "exact"),
 }
 
 

@@ -59,19 +59,7 @@ def test_webgl2_context_has_every_idl_operation_and_constant():
 
 
 # entry points of webgl2.idl that this landing does not implement yet (see the README)
-UNIMPLEMENTED = frozenset("""
-drawingBufferStorage blitFramebuffer framebufferTextureLayer invalidateFramebuffer
-invalidateSubFramebuffer readBuffer getInternalformatParameter renderbufferStorageMultisample
-texStorage2D texStorage3D texImage3D texSubImage3D copyTexSubImage3D compressedTexImage3D
-compressedTexSubImage3D getFragDataLocation uniform1ui uniform2ui uniform3ui uniform4ui
-uniform1uiv uniform2uiv uniform3uiv uniform4uiv uniformMatrix3x2fv uniformMatrix4x2fv
-uniformMatrix2x3fv uniformMatrix4x3fv uniformMatrix2x4fv uniformMatrix3x4fv
-createTransformFeedback deleteTransformFeedback isTransformFeedback bindTransformFeedback
-beginTransformFeedback endTransformFeedback transformFeedbackVaryings
-getTransformFeedbackVarying pauseTransformFeedback resumeTransformFeedback getUniformIndices
-getActiveUniforms getUniformBlockIndex getActiveUniformBlockParameter
-getActiveUniformBlockName uniformBlockBinding
-""".split())
+UNIMPLEMENTED = frozenset({"drawingBufferStorage"})
 
 
 def test_webgl1_context_gains_no_webgl2_entry_point_or_constant():

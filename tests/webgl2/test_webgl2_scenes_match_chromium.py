@@ -26,6 +26,8 @@ EXPECTED_ERRORS = {
     "uniforms": [0, 0, 0x0502, 0x0502, 0x0501, 0, 0, 0],
     "sized_textures": [0] * 14 + [0x0502, 0, 0x0502, 0],
     "pack_parameters": [0, 0x0502, 0x0502, 0x0502, 0x0500, 0],
+    # the last: the replayed buffers are still bound for transform feedback
+    "transform_feedback": [0, 0x0502, 0x0502, 0, 0x0502, 0, 0, 0x0502, 0],
 }
 
 
