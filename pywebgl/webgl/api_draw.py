@@ -121,10 +121,19 @@ class DrawAPI:
 
     def _run_plan(self: Any, plan: _DrawPlan | bool | None, draw_id: int = 0) -> None:
         """Execute a validated draw; ``draw_id`` is its index in a multi-draw (gl_DrawID)."""
-        if isinstance(plan, _DrawPlan):
-            self._submit_draw(plan.prepared, plan.mode, plan.count, first=plan.first,
-                              indices=plan.indices, instances=plan.instances,
-                              draw_index=draw_id)
+        if not isinstance(plan, _DrawPlan):
+            return
+        if plan.restart is not None:  # ES 3.0.6 section 2.9: each run between restarts
+            cuts = np.flatnonzero(plan.indices == plan.restart)
+            for run in np.split(plan.indices, cuts):
+                run = run[run != plan.restart]
+                if run.size:
+                    self._submit_draw(plan.prepared, plan.mode, int(run.size), first=0,
+                                      indices=run, instances=plan.instances,
+                                      draw_index=draw_id)
+            return
+        self._submit_draw(plan.prepared, plan.mode, plan.count, first=plan.first,
+                          indices=plan.indices, instances=plan.instances, draw_index=draw_id)
 
     def _plan_arrays(
         self: Any, fn: str, mode: int, first: int, count: int, primcount: int,
@@ -194,13 +203,26 @@ class DrawAPI:
         if drawn == 0:
             return True
         indices = np.frombuffer(ebuf._data, dtype=dtype, count=n, offset=off).astype(np.int64)
-        highest = int(indices.max())
+        restart = self._restart_index(dtype)
+        if restart is not None and (indices == restart).any():  # WebGL 2 primitive restart
+            live = indices[indices != restart]
+            if live.size == 0:
+                return True  # only restarts: nothing is drawn
+            highest = int(live.max())
+        else:
+            restart = None
+            highest = int(indices.max())
         if not self._check_attrib_ranges(prepared, highest, fn, inst):
             return None
         if max(n, highest + 1) * inst > limits.MAX_DRAW_COUNT:  # after every spec check
             self._error(E.OUT_OF_MEMORY, f"{fn}: too many indices or vertices")
             return None
-        return _DrawPlan(prepared, md, n, 0, indices, inst)
+        return _DrawPlan(prepared, md, n, 0, indices, inst, restart)
+
+    def _restart_index(self: Any, dtype: np.dtype) -> int | None:
+        """The index that restarts primitives (WebGL 2: always the type's maximum); None in
+        WebGL 1, where it is an ordinary index."""
+        return None
 
     def _check_draw_start(
         self: Any, fn: str, mode: int, primcount: int, instanced: bool, state: tuple | None,
@@ -579,3 +601,4 @@ class _DrawPlan:
     first: int
     indices: np.ndarray | None
     instances: int
+    restart: int | None = None  # WebGL 2: the index value that cuts the primitives

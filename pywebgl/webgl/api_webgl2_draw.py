@@ -1,7 +1,8 @@
 """Drawing entry points WebGL 2 makes core (ES 3.0.6 sections 2.8-2.10, 4.2.3, 4.2.4): vertex
 array objects, instanced draws and vertexAttribDivisor, drawBuffers, drawRangeElements, the
-integer attribute entry points (vertexAttribI4*, vertexAttribIPointer), clearBuffer* and the
-RASTERIZER_DISCARD capability.
+integer attribute entry points (vertexAttribI4*, vertexAttribIPointer), clearBuffer*, the
+RASTERIZER_DISCARD capability and primitive restart (always on in WebGL 2: the type's
+largest index cuts the primitives, and is exempt from the range check).
 
 They run on the WebGL 1 machinery the extensions built (``api_draw``'s draw plans, the
 ``WEBGL_draw_buffers`` rules of ``draw_buffers.py``, the vertex array state of
@@ -74,6 +75,10 @@ class Webgl2DrawAPI:
 
     def _zero_divisor_active(self: Any, prepared: tuple, fn: str) -> bool:
         return True  # ES 3.0 lets every attribute be instanced
+
+    def _restart_index(self: Any, dtype: np.dtype) -> int | None:
+        # WebGL 2.0 section 5.18: PRIMITIVE_RESTART_FIXED_INDEX is always enabled
+        return (1 << (8 * dtype.itemsize)) - 1
 
     def vertexAttribDivisor(self: Any, index: int, divisor: int) -> None:
         i = self._attrib_index(index, "vertexAttribDivisor")

@@ -513,6 +513,39 @@ def transform_feedback(gl: Any) -> None:
     gl.disable(gl.CULL_FACE)
 
 
+def primitive_restart(gl: Any) -> None:
+    """Primitive restart, always on in WebGL 2: the largest index of each type cuts strips
+    and fans, and counts for no range check; in a list it drops the partial primitive."""
+    build_program(gl, COLOR_VS, COLOR_FS, attributes=["aPosition", "aOffset", "aColor"],
+                  check=False)
+    xs = np.linspace(-4.5, 4.5, 10)
+    grid = np.stack([np.repeat(xs, 2), np.tile([-1.0, 1.0], 10)], axis=1)
+    _array(gl, 0, grid, 2)
+    colors = np.stack([np.linspace(0, 1, 20), np.linspace(1, 0, 20), np.full(20, 0.5),
+                       np.ones(20)], axis=1)
+    _array(gl, 2, colors, 4)
+    rows = [(-0.75, np.uint8, gl.UNSIGNED_BYTE), (0.0, np.uint16, gl.UNSIGNED_SHORT),
+            (0.75, np.uint32, gl.UNSIGNED_INT)]
+    gl.clearColor(0, 0, 0, 1)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    for y, dtype, gl_type in rows:
+        cut = np.iinfo(dtype).max
+        idx = np.array([0, 1, 2, 3, cut, 6, 7, 8, 9, 10, 11, cut, cut, 14, 15, 16, 17],
+                       dtype=dtype)
+        buf = gl.createBuffer()
+        gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, buf)
+        gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, idx, gl.STATIC_DRAW)
+        gl.vertexAttrib2f(1, 0.0, y)
+        gl.drawElements(gl.TRIANGLE_STRIP, idx.size, gl_type, 0)
+        gl.getError()
+    tris = np.array([0, 1, 2, 0xFFFF, 3, 4, 5, 6, 0xFFFF, 7, 9, 8], np.uint16)
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, gl.createBuffer())
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, tris, gl.STATIC_DRAW)
+    gl.vertexAttrib2f(1, 0.0, -0.4)
+    gl.drawElements(gl.TRIANGLES, tris.size, gl.UNSIGNED_SHORT, 0)
+    gl.getError()
+
+
 @dataclass
 class Scene:
     fn: Any
@@ -530,6 +563,8 @@ SCENES: dict[str, Scene] = {
     "sized_textures": Scene(sized_textures, 1, "unorm8 rounding of sampled float texels, <= 1"),
     "pack_parameters": Scene(pack_parameters, 0, "exact"),
     "transform_feedback": Scene(transform_feedback, 0, "exact"),
+    "primitive_restart": Scene(primitive_restart, 1,
+                               "6 interpolated colours round the other way, <= 1"),
 }
 
 

@@ -28,6 +28,7 @@ EXPECTED_ERRORS = {
     "pack_parameters": [0, 0x0502, 0x0502, 0x0502, 0x0500, 0],
     # the last: the replayed buffers are still bound for transform feedback
     "transform_feedback": [0, 0x0502, 0x0502, 0, 0x0502, 0, 0, 0x0502, 0],
+    "primitive_restart": [0, 0, 0, 0],
 }
 
 
