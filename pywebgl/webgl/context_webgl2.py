@@ -35,6 +35,7 @@ from __future__ import annotations
 from typing import Any
 
 from pywebgl import limits
+from pywebgl.webgl import enums_webgl2 as E2
 from pywebgl.webgl import idl
 from pywebgl.webgl.api_textures3d import Texture3DAPI
 from pywebgl.webgl.api_webgl2_buffers import Webgl2BufferAPI
@@ -112,6 +113,37 @@ class WebGL2RenderingContext(
         self._default_transform_feedback = WebGLTransformFeedback(
             None, 0, [IndexedBinding() for _ in range(TF_BINDINGS)])
         self._transform_feedback = self._default_transform_feedback
+
+    # -- the drawing buffer's format (WebGL 2.0 section 3.7.x, drawingBufferStorage) --------
+    _drawing_buffer_format = 0x8058  # RGBA8; kept across canvas resizes and restores
+
+    @property
+    def drawingBufferFormat(self) -> int:  # noqa: N802 - IDL name
+        return self._drawing_buffer_format
+
+    def drawingBufferStorage(self, sizedFormat: int, width: int, height: int) -> None:  # noqa: N803
+        """Reallocate the drawing buffer with a size and format: RGBA8 or SRGB8_ALPHA8 (its
+        bytes sRGB-encoded, shown as they are); RGBA16F needs a float drawing buffer pywebgl
+        does not have yet (INVALID_ENUM, as for any other format)."""
+        from pywebgl.webgl import enums as E
+        from pywebgl.webgl import validate as V
+
+        f, w, h = V.to_int(sizedFormat), V.to_int(width), V.to_int(height)
+        if f not in (E2.RGBA8, E2.SRGB8_ALPHA8):
+            self._error(E.INVALID_ENUM, "drawingBufferStorage: sizedFormat")
+            return
+        max_w, max_h = limits.MAX_VIEWPORT_DIMS
+        if w < 0 or h < 0 or w > max_w or h > max_h:
+            self._error(E.INVALID_VALUE, "drawingBufferStorage: width/height")
+            return
+        self._drawing_buffer_format = f
+        self._resize_drawing_buffer(w, h)
+
+    def _default_target(self) -> Any:
+        target = super()._default_target()
+        if self._drawing_buffer_format == E2.SRGB8_ALPHA8:
+            target.color_format = "SRGB8_ALPHA8"
+        return target
 
     def _on_task_boundary(self) -> None:
         """Called by ``timer_queries.task_boundary`` (Canvas.present, the Node event loop)."""

@@ -546,6 +546,31 @@ def primitive_restart(gl: Any) -> None:
     gl.getError()
 
 
+def drawing_buffer_storage(gl: Any) -> None:
+    """drawingBufferStorage: an sRGB drawing buffer of another size (clears and draws
+    encoded), then RGBA8 again; the formats and sizes it refuses."""
+    gl.drawingBufferStorage(gl.SRGB8_ALPHA8, 20, 12)
+    gl.getError()
+    gl.viewport(0, 0, 20, 12)
+    gl.clearColor(0.5, 0.25, 0.0, 1)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    build_program(gl, COLOR_VS, COLOR_FS, attributes=["aPosition", "aOffset", "aColor"],
+                  check=False)
+    _array(gl, 0, [-5, -5, 5, -5, 0, 5], 2)
+    _array(gl, 2, [[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1]], 4)
+    gl.vertexAttrib2f(1, 0.0, 0.0)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    _read(gl)
+    for fmt, w, h in ((gl.RGB8, 4, 4), (gl.RGBA8, -1, 4), (gl.RGBA8, 100000, 4)):
+        gl.drawingBufferStorage(fmt, w, h)
+        gl.getError()
+    gl.drawingBufferStorage(gl.RGBA8, W, H)
+    gl.viewport(0, 0, W, H)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    gl.getError()
+
+
 @dataclass
 class Scene:
     fn: Any
@@ -563,6 +588,7 @@ SCENES: dict[str, Scene] = {
     "sized_textures": Scene(sized_textures, 1, "unorm8 rounding of sampled float texels, <= 1"),
     "pack_parameters": Scene(pack_parameters, 0, "exact"),
     "transform_feedback": Scene(transform_feedback, 0, "exact"),
+    "drawing_buffer_storage": Scene(drawing_buffer_storage, 0, "exact"),
     "primitive_restart": Scene(primitive_restart, 1,
                                "6 interpolated colours round the other way, <= 1"),
 }

@@ -53,13 +53,12 @@ def test_webgl2_context_has_every_idl_operation_and_constant():
     table = idl.load("webgl2")
     gl = Canvas().getContext("webgl2")
     missing = [n for n in table.method_names if not callable(getattr(gl, n, None))]
-    assert missing == [] or set(missing) <= UNIMPLEMENTED, missing
+    assert missing == []
     wrong = {n: v for n, v in table.constants.items() if getattr(gl, n, None) != v}
     assert wrong == {}
-
-
-# entry points of webgl2.idl that this landing does not implement yet (see the README)
-UNIMPLEMENTED = frozenset({"drawingBufferStorage"})
+    attributes = [a["name"] for a in table.raw["attributes"]]
+    assert "drawingBufferFormat" in attributes
+    assert [a for a in attributes if not hasattr(gl, a)] == []
 
 
 def test_webgl1_context_gains_no_webgl2_entry_point_or_constant():
