@@ -139,6 +139,32 @@ class WebGL2RenderingContext(
         self._drawing_buffer_format = f
         self._resize_drawing_buffer(w, h)
 
+    # PredefinedColorSpace attributes (WebGL 2.0 IDL): stored and reported; pywebgl applies
+    # no colour management, so both spaces give the same bytes
+    _color_spaces = ("srgb", "display-p3")
+    _drawing_buffer_color_space = "srgb"
+    _unpack_color_space = "srgb"
+
+    @property
+    def drawingBufferColorSpace(self) -> str:  # noqa: N802 - IDL name
+        return self._drawing_buffer_color_space
+
+    @drawingBufferColorSpace.setter
+    def drawingBufferColorSpace(self, value: str) -> None:  # noqa: N802
+        if value not in self._color_spaces:
+            raise TypeError(f"drawingBufferColorSpace: {value!r} is not a PredefinedColorSpace")
+        self._drawing_buffer_color_space = value
+
+    @property
+    def unpackColorSpace(self) -> str:  # noqa: N802 - IDL name
+        return self._unpack_color_space
+
+    @unpackColorSpace.setter
+    def unpackColorSpace(self, value: str) -> None:  # noqa: N802
+        if value not in self._color_spaces:
+            raise TypeError(f"unpackColorSpace: {value!r} is not a PredefinedColorSpace")
+        self._unpack_color_space = value
+
     def _default_target(self) -> Any:
         target = super()._default_target()
         if self._drawing_buffer_format == E2.SRGB8_ALPHA8:
