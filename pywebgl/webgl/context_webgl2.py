@@ -50,7 +50,7 @@ from pywebgl.webgl.enums_webgl2 import WebGL2Constants
 from pywebgl.webgl.formats_webgl2 import WEBGL2
 from pywebgl.webgl.objects_webgl2 import WebGLTransformFeedback
 from pywebgl.webgl.parameters_webgl2 import Webgl2ParameterAPI
-from pywebgl.webgl.queries import QueryAPI
+from pywebgl.webgl.queries import OcclusionRenderer, QueryAPI
 from pywebgl.webgl.read_pixels_webgl2 import Webgl2ReadPixelsAPI
 from pywebgl.webgl.samplers import SamplerAPI
 from pywebgl.webgl.state_webgl2 import (
@@ -101,6 +101,9 @@ class WebGL2RenderingContext(
 
     def _init_state(self) -> None:
         super()._init_state()
+        impl = self.__dict__.get("_renderer_impl")
+        while isinstance(impl, OcclusionRenderer):  # a query active when the context was lost
+            impl = self._renderer_impl = impl.inner
         self._buffers2 = Webgl2Buffers()
         self._pixel_store2 = Webgl2PixelStore()
         self._units2 = Webgl2Units()
