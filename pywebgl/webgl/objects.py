@@ -105,7 +105,7 @@ class WebGLTexture(WebGLObject):
         self._faces = [{} for _ in range(6 if target == E.TEXTURE_CUBE_MAP else 1)]
 
     def _face_index(self, image_target: int) -> int:
-        if image_target in (E.TEXTURE_2D, 0x806F, 0x8C1A):  # TEXTURE_2D, _3D, _2D_ARRAY
+        if image_target in (E.TEXTURE_2D, 0x806F, 0x8C1A):  # TEXTURE_2D, WebGL 2's _3D, _2D_ARRAY
             return 0
         return image_target - E.TEXTURE_CUBE_MAP_POSITIVE_X
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 from typing import Any
 
 from pywebgl.webgl import enums as E
+from pywebgl.webgl import enums_webgl2 as E2
 from pywebgl.webgl.objects import WebGLObject, WebGLVertexArrayObjectOES
 
 
@@ -31,6 +32,7 @@ class WebGLQuery(WebGLObject):
         self._target: int | None = None
         self._active = False
         self._counter = 0  # samples passed / primitives written since beginQuery
+        self._elapsed = 0  # TIME_ELAPSED_EXT nanoseconds (timer_queries.TimerState)
         self._result: int | None = None  # the ended query's value (pending until available)
         self._available = False
         self._ended_at = -1  # the context's task counter when it ended
@@ -49,11 +51,11 @@ class WebGLSampler(WebGLObject):
             E.TEXTURE_MAG_FILTER: E.LINEAR,
             E.TEXTURE_WRAP_S: E.REPEAT,
             E.TEXTURE_WRAP_T: E.REPEAT,
-            0x8072: E.REPEAT,  # TEXTURE_WRAP_R
-            0x813A: -1000.0,  # TEXTURE_MIN_LOD
-            0x813B: 1000.0,  # TEXTURE_MAX_LOD
-            0x884C: E.NONE,  # TEXTURE_COMPARE_MODE
-            0x884D: E.LEQUAL,  # TEXTURE_COMPARE_FUNC
+            E2.TEXTURE_WRAP_R: E.REPEAT,
+            E2.TEXTURE_MIN_LOD: -1000.0,
+            E2.TEXTURE_MAX_LOD: 1000.0,
+            E2.TEXTURE_COMPARE_MODE: E.NONE,
+            E2.TEXTURE_COMPARE_FUNC: E.LEQUAL,
         }
 
 

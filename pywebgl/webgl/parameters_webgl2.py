@@ -10,6 +10,7 @@ from typing import Any
 
 from pywebgl import limits
 from pywebgl.webgl import draw_buffers as DB
+from pywebgl.webgl import enums as E
 from pywebgl.webgl import enums_webgl2 as E2
 from pywebgl.webgl import validate as V
 
@@ -46,8 +47,8 @@ def _table() -> dict[int, Callable[[Any], Any]]:
     t: dict[int, Callable[[Any], Any]] = {getattr(E2, n): _limit(n) for n in _LIMITS}
     b, px = (lambda c: c._buffers2), (lambda c: c._pixel_store2)
     t.update({
-        V.E.VERSION: lambda c: limits.WEBGL2_VERSION,
-        V.E.SHADING_LANGUAGE_VERSION: lambda c: limits.WEBGL2_SHADING_LANGUAGE_VERSION,
+        E.VERSION: lambda c: limits.WEBGL2_VERSION,
+        E.SHADING_LANGUAGE_VERSION: lambda c: limits.WEBGL2_SHADING_LANGUAGE_VERSION,
         E2.COPY_READ_BUFFER_BINDING: lambda c: b(c).copy_read,
         E2.COPY_WRITE_BUFFER_BINDING: lambda c: b(c).copy_write,
         E2.PIXEL_PACK_BUFFER_BINDING: lambda c: b(c).pixel_pack,

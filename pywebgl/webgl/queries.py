@@ -12,6 +12,8 @@ queries; WebGL 2.0 sections 3.2, 5.26).
   all four channels is not counted.)
 * TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN counts the primitives transform feedback writes;
   pywebgl has no transform feedback capture yet, so it counts 0.
+* TIME_ELAPSED_EXT (with EXT_disjoint_timer_query_webgl2 enabled) measures as
+  ``timer_queries.py`` says, through its ``TimerState``.
 * The result is available at the next task boundary after endQuery (WebGL 2.0 section 5.26:
   never in the task that ended it), like the timer queries; QUERY_RESULT before that is 0.
 """
@@ -26,7 +28,16 @@ import numpy as np
 from pywebgl.renderer import ColorAttachment
 from pywebgl.webgl import enums as E
 from pywebgl.webgl import enums_webgl2 as E2
+from pywebgl.webgl import timer_queries as T
 from pywebgl.webgl import validate as V
+from pywebgl.webgl.extensions.ext_disjoint_timer_query_webgl2 import (
+    NAME as TIMER_EXTENSION,
+)
+from pywebgl.webgl.extensions.ext_disjoint_timer_query_webgl2 import (
+    QUERY_COUNTER_BITS_EXT,
+    TIME_ELAPSED_EXT,
+    TIMESTAMP_EXT,
+)
 from pywebgl.webgl.objects_webgl2 import WebGLQuery
 from pywebgl.webgl.state import snapshot_fixed
 
@@ -76,6 +87,11 @@ class OcclusionRenderer:
 
 
 class QueryAPI:
+    def _query_targets(self: Any) -> frozenset[int]:
+        if self._extension_enabled(TIMER_EXTENSION):
+            return TARGETS | {TIME_ELAPSED_EXT}
+        return TARGETS
+
     def createQuery(self: Any) -> WebGLQuery:
         return WebGLQuery(self, self._new_id())
 
@@ -87,13 +103,17 @@ class QueryAPI:
     def deleteQuery(self: Any, query: WebGLQuery | None) -> None:
         if not self._owned_for_delete(query, WebGLQuery, "query"):
             return
-        if query._active:  # ES 3.0.6 section 4.1.7: deleting an active query ends it
+        if query._active and query._target == TIME_ELAPSED_EXT:
+            T.state_of(self).stop(self, keep_result=False)
+            self._misc2.active_queries.pop(TIME_ELAPSED_EXT, None)
+            query._active = False
+        elif query._active:  # ES 3.0.6 section 4.1.7: deleting an active query ends it
             self._end_query(query._target)
         query._deleted = True
 
     def beginQuery(self: Any, target: int, query: WebGLQuery) -> None:
         t = V.to_int(target)
-        if t not in TARGETS:
+        if t not in self._query_targets():
             self._error(E.INVALID_ENUM, "beginQuery: target")
             return
         if not self._check_object(query, WebGLQuery, "query", bind=True):
@@ -107,13 +127,15 @@ class QueryAPI:
         query._target, query._active = t, True
         query._counter, query._result, query._available = 0, None, False
         active[t] = query
+        if t == TIME_ELAPSED_EXT:
+            T.state_of(self).start(self, query)
         if t in OCCLUSION:
             self._flush_renderer()  # earlier deferred draws are not this query's
             self._renderer_impl = OcclusionRenderer(self.renderer, query)
 
     def endQuery(self: Any, target: int) -> None:
         t = V.to_int(target)
-        if t not in TARGETS:
+        if t not in self._query_targets():
             self._error(E.INVALID_ENUM, "endQuery: target")
             return
         if t not in self._misc2.active_queries:
@@ -124,6 +146,9 @@ class QueryAPI:
     def _end_query(self: Any, target: int) -> None:
         query = self._misc2.active_queries.pop(target)
         query._active = False
+        if target == TIME_ELAPSED_EXT:  # the timer's own pending list makes it available
+            T.state_of(self).stop(self)
+            return
         if target in OCCLUSION:
             self._flush_renderer()
             impl = self._renderer_impl
@@ -140,7 +165,12 @@ class QueryAPI:
 
     def getQuery(self: Any, target: int, pname: int) -> WebGLQuery | None:
         t, p = V.to_int(target), V.to_int(pname)
-        if t not in TARGETS:
+        timer = self._extension_enabled(TIMER_EXTENSION)
+        if timer and t in (TIME_ELAPSED_EXT, TIMESTAMP_EXT) and p == QUERY_COUNTER_BITS_EXT:
+            return T.COUNTER_BITS
+        if timer and t == TIMESTAMP_EXT and p == E2.CURRENT_QUERY:
+            return None  # a timestamp is never active
+        if t not in self._query_targets():
             self._error(E.INVALID_ENUM, "getQuery: target")
             return None
         if p != E2.CURRENT_QUERY:

@@ -131,3 +131,29 @@ def test_fence_signals_at_the_next_task_boundary(scene):
     assert not gl.isSync(sync)
     assert gl.clientWaitSync(sync, 0, 0) == gl.WAIT_FAILED
     assert gl.getError() == gl.INVALID_VALUE
+
+
+def test_timer_queries_on_core_query_objects():
+    gl = Canvas(4, 4).getContext("webgl2")
+    q = gl.createQuery()
+    gl.beginQuery(0x88BF, q)  # TIME_ELAPSED_EXT: an enum only once the extension is enabled
+    assert gl.getError() == gl.INVALID_ENUM
+    ext = gl.getExtension("EXT_disjoint_timer_query_webgl2")
+    assert ext is not None and Canvas().getContext("webgl").getExtension(
+        "EXT_disjoint_timer_query_webgl2") is None
+    gl.beginQuery(ext.TIME_ELAPSED_EXT, q)
+    assert gl.getQuery(ext.TIME_ELAPSED_EXT, gl.CURRENT_QUERY) is q
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.endQuery(ext.TIME_ELAPSED_EXT)
+    stamp = gl.createQuery()
+    ext.queryCounterEXT(stamp, ext.TIMESTAMP_EXT)
+    assert gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE) is False
+    task_boundary(gl)
+    assert gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE) is True
+    assert gl.getQueryParameter(q, gl.QUERY_RESULT) > 0
+    assert gl.getQueryParameter(stamp, gl.QUERY_RESULT) > 0 and gl.isQuery(stamp)
+    assert gl.getQuery(ext.TIMESTAMP_EXT, ext.QUERY_COUNTER_BITS_EXT) == 64
+    assert gl.getParameter(ext.GPU_DISJOINT_EXT) is False
+    assert gl.getParameter(ext.TIMESTAMP_EXT) > 0
+    ext.queryCounterEXT(q, ext.TIMESTAMP_EXT)  # q is a TIME_ELAPSED_EXT query
+    assert gl.getError() == gl.INVALID_OPERATION

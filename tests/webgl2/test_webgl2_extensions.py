@@ -34,6 +34,7 @@ def test_offered_extensions_are_chromiums_webgl2_ones(gl):
     assert offered == sorted(offered)
     assert set(offered) - PYWEBGL_ONLY <= set(load()["extensions"])
     assert "EXT_color_buffer_float" in offered and "OES_texture_float_linear" in offered
+    assert "EXT_disjoint_timer_query_webgl2" in offered
 
 
 @pytest.mark.parametrize("name", CORE_IN_WEBGL2)

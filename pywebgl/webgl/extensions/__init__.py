@@ -67,6 +67,7 @@ _MODULES: tuple[str, ...] = (
     "ext_color_buffer_half_float",
     "ext_depth_clamp",
     "ext_disjoint_timer_query",
+    "ext_disjoint_timer_query_webgl2",
     "ext_float_blend",
     "ext_frag_depth",
     "ext_polygon_offset_clamp",
@@ -116,6 +117,7 @@ _WEBGL2_MODULES: tuple[str, ...] = (
     "ext_color_buffer_float",
     "ext_color_buffer_half_float",
     "ext_depth_clamp",
+    "ext_disjoint_timer_query_webgl2",
     "ext_float_blend",
     "ext_polygon_offset_clamp",
     "ext_texture_compression_bptc",
@@ -137,7 +139,7 @@ _WEBGL2_MODULES: tuple[str, ...] = (
     "webgl_multi_draw",
     "webgl_polygon_mode",
 )
-_WEBGL2_ONLY = frozenset({"ext_color_buffer_float"})
+_WEBGL2_ONLY = frozenset({"ext_color_buffer_float", "ext_disjoint_timer_query_webgl2"})
 
 
 def _load(modules: tuple[str, ...]) -> dict[str, Extension]:
