@@ -103,13 +103,24 @@ class SamplerAPI:
         return float(value) if p in _FLOAT_PARAMS else int(value)
 
     def _sampled_texture(self: Any, tex: Any, unit: int) -> Any:
+        """What a draw samples on ``unit``: the texture seen through its level range
+        (TEXTURE_BASE_LEVEL / MAX_LEVEL, ES 3.0.6 section 3.8.10: the base level is level 0
+        of the snapshot) and the bound sampler's parameters."""
         sampler = self._units2.samplers[unit]
-        if tex is None or sampler is None:
+        if tex is None or (sampler is None and tex._base_level == 0 and tex._max_level >= 1000):
             return tex
-        view = copy.copy(tex)  # the texture's images with the sampler's parameters
-        params = sampler._params
-        view._min_filter = params[E.TEXTURE_MIN_FILTER]
-        view._mag_filter = params[E.TEXTURE_MAG_FILTER]
-        view._wrap_s = params[E.TEXTURE_WRAP_S]
-        view._wrap_t = params[E.TEXTURE_WRAP_T]
+        view = copy.copy(tex)  # the texture's images with other parameters
+        if tex._base_level or tex._max_level < 1000:
+            base, top = tex._base_level, tex._max_level
+            if tex._immutable_levels:  # clamped to the levels texStorage made
+                base = min(base, tex._immutable_levels - 1)
+                top = min(max(top, base), tex._immutable_levels - 1)
+            view._faces = [{k - base: lv for k, lv in face.items() if base <= k <= top}
+                           for face in tex._faces]
+        if sampler is not None:
+            params = sampler._params
+            view._min_filter = params[E.TEXTURE_MIN_FILTER]
+            view._mag_filter = params[E.TEXTURE_MAG_FILTER]
+            view._wrap_s = params[E.TEXTURE_WRAP_S]
+            view._wrap_t = params[E.TEXTURE_WRAP_T]
         return view

@@ -571,6 +571,44 @@ def drawing_buffer_storage(gl: Any) -> None:
     gl.getError()
 
 
+def texture_level_range(gl: Any) -> None:
+    """TEXTURE_BASE_LEVEL / MAX_LEVEL choose the levels sampled: a base level of 1 samples
+    level 1's colour; a max level below a mip filter's chain keeps it complete."""
+    prog = build_program(gl, TEX_VS, TEX_FS, attributes=["aPosition"], check=False)
+    _array(gl, 0, QUAD, 2)
+    gl.uniform2f(gl.getUniformLocation(prog, "uScale"), 1.0, 1.0)
+    tex = gl.createTexture()
+    gl.bindTexture(gl.TEXTURE_2D, tex)
+    for level, (size, color) in enumerate([(4, (255, 0, 0)), (2, (0, 255, 0)),
+                                           (1, (0, 0, 255))]):
+        texels = np.zeros((size, size, 4), np.uint8)
+        texels[...] = (*color, 255)
+        gl.texImage2D(gl.TEXTURE_2D, level, gl.RGBA, size, size, 0, gl.RGBA,
+                      gl.UNSIGNED_BYTE, texels)
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST)
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST)
+    cells = [(1, 1000), (2, 1000), (0, 0)]
+    for i, (base, top) in enumerate(cells):
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_BASE_LEVEL, base)
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAX_LEVEL, top)
+        gl.viewport(i * 10, 0, 10, 10)
+        gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+    # levels 1..2 only, with a mipmap filter: complete because MAX_LEVEL ends the chain
+    partial = gl.createTexture()
+    gl.bindTexture(gl.TEXTURE_2D, partial)
+    gl.texImage2D(gl.TEXTURE_2D, 1, gl.RGBA, 2, 2, 0, gl.RGBA, gl.UNSIGNED_BYTE,
+                  np.full(16, 200, np.uint8))
+    gl.texImage2D(gl.TEXTURE_2D, 2, gl.RGBA, 1, 1, 0, gl.RGBA, gl.UNSIGNED_BYTE,
+                  np.full(4, 90, np.uint8))
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_BASE_LEVEL, 1)
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAX_LEVEL, 2)
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST_MIPMAP_NEAREST)
+    gl.viewport(0, 12, 10, 10)
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+    gl.getError()
+    gl.viewport(0, 0, W, H)
+
+
 @dataclass
 class Scene:
     fn: Any
@@ -589,6 +627,7 @@ SCENES: dict[str, Scene] = {
     "pack_parameters": Scene(pack_parameters, 0, "exact"),
     "transform_feedback": Scene(transform_feedback, 0, "exact"),
     "drawing_buffer_storage": Scene(drawing_buffer_storage, 0, "exact"),
+    "texture_level_range": Scene(texture_level_range, 0, "exact"),
     "primitive_restart": Scene(primitive_restart, 1,
                                "6 interpolated colours round the other way, <= 1"),
 }

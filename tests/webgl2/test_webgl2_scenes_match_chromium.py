@@ -30,6 +30,7 @@ EXPECTED_ERRORS = {
     "transform_feedback": [0, 0x0502, 0x0502, 0, 0x0502, 0, 0, 0x0502, 0],
     "primitive_restart": [0, 0, 0, 0],
     "drawing_buffer_storage": [0, 0x0500, 0x0501, 0x0501, 0],
+    "texture_level_range": [0],
 }
 
 
