@@ -473,4 +473,50 @@ class Webgl2TextureAPI:
         if tex is not None and tex._immutable_levels:
             self._error(E.INVALID_OPERATION, "copyTexImage2D: the texture is immutable")
             return
-        super().copyTexImage2D(target, level, internalformat, *args)  # type: ignore[misc]
+        sized = T2.lookup(V.to_int(internalformat))
+        if sized is None or tex is None:
+            super().copyTexImage2D(target, level, internalformat, *args)  # type: ignore[misc]
+            return
+        self._copy_sized(t, tex, V.to_int(level), V.to_int(internalformat), sized, *args)
+
+    def _copy_sized(self: Any, t: int, tex: WebGLTexture, lvl: int, ifmt: int,
+                    sized: T2.TextureFormat, x: Any, y: Any, width: Any, height: Any,
+                    border: Any) -> None:
+        """copyTexImage2D into a sized unorm format (ES 3.0.6 section 3.8.5, table 3.15):
+        the read buffer's channels the format keeps, the others filled as table 3.11 says.
+        Float, sRGB, integer and depth formats are INVALID_OPERATION from a fixed-point
+        read buffer (and pywebgl does not copy into them from float buffers yet)."""
+        fn = "copyTexImage2D"
+        xi, yi, w, h, b = (V.to_int(v) for v in (x, y, width, height, border))
+        if not self._check_level_size(t, lvl, w, h, fn):
+            return
+        if b != 0:
+            self._error(E.INVALID_VALUE, f"{fn}: border must be 0")
+            return
+        if sized.kind == "float" and "EXT_color_buffer_float" not in self._enabled_extensions:
+            self._error(E.INVALID_ENUM, f"{fn}: a float internalformat (as Chromium)")
+            return
+        read_format = self._read_format() or ("RGBA8" if self._attributes.alpha else "RGB8")
+        bits = F.COLOR_FORMAT_BITS.get(read_format, (0, 0, 0, 0))
+        want = F.COLOR_FORMAT_BITS.get(sized.renderable or "", None) or (
+            (8,) * sized.channels)
+        if sized.kind != "rgba8" or self._reads_float() or any(
+            b != bits[i] for i, b in enumerate(want[:sized.channels]) if b
+        ):  # ES 3.0.6 section 3.8.5: a sized format's component sizes must match the source
+            self._error(E.INVALID_OPERATION, f"{fn}: the read buffer cannot be copied into "
+                        "this internal format")
+            return
+        if self._feedback_texture(tex, t, lvl):  # WebGL 1.0 section 6.27
+            self._error(E.INVALID_OPERATION, f"{fn}: the level is the read buffer")
+            return
+        if not self._level_fits(tex, t, lvl, w, h, fn, T2.texel_bytes(ifmt)):
+            return
+        got = self._read_framebuffer_rect(xi, yi, w, h, fn)
+        if got is None:
+            return
+        rgba = got[0]
+        data = T2._fill(np.ascontiguousarray(rgba[..., :sized.channels]), E.RGBA if
+                        sized.channels == 4 else {1: E2.RED, 2: E2.RG, 3: E.RGB}[sized.channels],
+                        255)
+        self._flush_renderer()
+        tex._faces[tex._face_index(t)][lvl] = TextureLevel(w, h, ifmt, sized.types[0], data)

@@ -291,6 +291,16 @@ def texture_errors(gl: Any) -> None:
         ("copyTexSubImage3D", gl.TEXTURE_2D_ARRAY, 0, 0, 0, 0, 0, 0, 2, 2),  # float <- fixed
         ("getTexParameter", gl.TEXTURE_2D_ARRAY, gl.TEXTURE_IMMUTABLE_LEVELS),
     ]
+    copy = gl.createTexture()
+    tex2d += [
+        ("bindTexture", gl.TEXTURE_2D, copy),
+        ("copyTexImage2D", gl.TEXTURE_2D, 0, gl.RGBA8, 0, 0, 2, 2, 0),
+        ("copyTexImage2D", gl.TEXTURE_2D, 0, gl.R8, 0, 0, 2, 2, 0),
+        ("copyTexImage2D", gl.TEXTURE_2D, 0, gl.RGB565, 0, 0, 2, 2, 0),
+        ("copyTexImage2D", gl.TEXTURE_2D, 0, gl.RGBA16F, 0, 0, 2, 2, 0),  # float <- fixed
+        ("copyTexImage2D", gl.TEXTURE_2D, 0, gl.RGBA8UI, 0, 0, 2, 2, 0),  # integer
+        ("copyTexImage2D", gl.TEXTURE_2D, 0, gl.RGBA8, 0, 0, 2, 2, 1),  # border
+    ]
     _checked(gl, *tex2d)
 
 
