@@ -16,5 +16,6 @@ __version__ = "0.1.0"
 
 from pywebgl.webgl.canvas import Canvas  # noqa: E402
 from pywebgl.webgl.context import WebGLRenderingContext  # noqa: E402
+from pywebgl.webgl.context_webgl2 import WebGL2RenderingContext  # noqa: E402
 
-__all__ = ["Canvas", "WebGLRenderingContext", "__version__"]
+__all__ = ["Canvas", "WebGL2RenderingContext", "WebGLRenderingContext", "__version__"]
