@@ -358,12 +358,14 @@ class Webgl2FramebufferAPI:
         rb._internal_format, rb._width, rb._height = f, w, h
         rb._samples = 0 if n == 0 else limits.MAX_SAMPLES
         rb._color = rb._depth = rb._stencil = None
-        if fmt.color is not None:  # new storage reads as 0, alpha-less formats alpha 1
+        # WebGL 1.0 section 4.1: new storage reads as the attachments' clear defaults:
+        # colour 0 (alpha-less formats alpha 1), depth 1.0, stencil 0
+        if fmt.color is not None:
             rb._color = np.zeros((h, w, 4), dtype=np.float32 if fmt.float_color else np.uint8)
             if fmt.bits[3] == 0:
                 rb._color[..., 3] = 255
         if fmt.bits[4]:
-            rb._depth = np.zeros((h, w), dtype=np.float32)
+            rb._depth = np.ones((h, w), dtype=np.float32)
         if fmt.bits[5]:
             rb._stencil = np.zeros((h, w), dtype=np.uint8)
 
