@@ -96,11 +96,17 @@ class ProgramAPI:
         try:
             compile_shader, _ = _compiler()
             result = compile_shader(
-                shader._source, stage, extensions=self._shader_extensions()
+                shader._source, stage, extensions=self._shader_extensions(),
+                **self._compile_options(compile_shader),
             )
         except Exception as exc:  # noqa: BLE001 - compileShader never raises
             result = CompiledShader(stage, False, f"ERROR: internal compiler error: {exc}\n")
         shader._compiled = result
+
+    def _compile_options(self: Any, compile_shader: Callable[..., Any]) -> dict[str, Any]:
+        """Keyword arguments for the compiler beyond source, stage and extensions (a WebGL 2
+        context asks for GLSL ES 3.00: context_webgl2.py)."""
+        return {}
 
     def getShaderParameter(self: Any, shader: WebGLShader, pname: int) -> Any:
         if not self._shader_ok(shader):

@@ -174,6 +174,18 @@ class WebGL2RenderingContext(
             target.color_format = "SRGB8_ALPHA8"
         return target
 
+    def _compile_options(self, compile_shader: Any) -> dict[str, Any]:
+        """GLSL ES 3.00 (``#version 300 es``) for the shaders of a WebGL 2 context, once the
+        compiler takes ``max_version`` (the GLSL ES 3.00 compiler does; until it lands the
+        shaders are GLSL ES 1.00 and nothing is passed)."""
+        import inspect
+
+        try:
+            takes = "max_version" in inspect.signature(compile_shader).parameters
+        except (TypeError, ValueError):
+            takes = False
+        return {"max_version": 300} if takes else {}
+
     def _on_task_boundary(self) -> None:
         """Called by ``timer_queries.task_boundary`` (Canvas.present, the Node event loop)."""
         self._task += 1

@@ -99,3 +99,29 @@ def test_webgl2_idl_table_flattens_base_overloads_and_objects():
     for obj in ("WebGLQuery", "WebGLSampler", "WebGLSync", "WebGLTransformFeedback",
                 "WebGLVertexArrayObject"):
         assert table.objects[obj]["inherits"] == "WebGLObject"
+
+
+def test_webgl2_shaders_ask_for_glsl_es_300_when_the_compiler_takes_it(monkeypatch):
+    from pywebgl.glsl import compile_shader
+    from pywebgl.webgl import api_programs
+
+    asked = []
+
+    def es3_compiler(source, stage, extensions=frozenset(), max_version=100):
+        asked.append(max_version)
+        return compile_shader(source, stage, extensions)
+
+    monkeypatch.setattr(api_programs, "_compiler", lambda: (es3_compiler, None))
+    for kind in ("webgl", "webgl2"):
+        gl = Canvas().getContext(kind)
+        shader = gl.createShader(gl.VERTEX_SHADER)
+        gl.shaderSource(shader, "void main() { gl_Position = vec4(0.0); }")
+        gl.compileShader(shader)
+        assert gl.getShaderParameter(shader, gl.COMPILE_STATUS)
+    assert asked == [100, 300]  # a WebGL 1 context passes nothing: the default
+    monkeypatch.setattr(api_programs, "_compiler", lambda: (compile_shader, None))
+    gl = Canvas().getContext("webgl2")  # today's GLSL ES 1.00 compiler: not asked
+    shader = gl.createShader(gl.VERTEX_SHADER)
+    gl.shaderSource(shader, "void main() { gl_Position = vec4(0.0); }")
+    gl.compileShader(shader)
+    assert gl.getShaderParameter(shader, gl.COMPILE_STATUS)
