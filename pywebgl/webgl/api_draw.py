@@ -64,13 +64,16 @@ def texture_snapshot(
         levels.append(chain)
     base = tex._faces[0].get(0) if tex._faces else None
     storage = "rgba8" if base is None else TF.storage_kind(base.internal_format, base.type)
-    complete = V.texture_complete(tex)
-    ext = TF.LINEAR_EXTENSIONS.get(base.type) if base is not None else None
-    if complete and storage == "float" and ext is not None:  # compressed float: filterable
+    complete = V.texture_complete(tex, npot_ok=getattr(ctx, "_context_kind", "") == "webgl2")
+    need = TF.filter_requirement(base.internal_format, base.type) if base is not None else None
+    if complete and need is not None:
         linear = tex._mag_filter == E.LINEAR or tex._min_filter not in (
             E.NEAREST, E.NEAREST_MIPMAP_NEAREST
         )  # OES_texture_float_linear: anything but these filters
-        complete = not linear or (ctx is not None and ctx._extension_enabled(ext))
+        complete = not linear or (need != "never" and ctx is not None
+                                  and ctx._extension_enabled(need))
+    if storage in ("int", "uint"):  # WebGL 2 integer textures: a float sampler cannot read
+        complete = False  # them (ES 3.0.6 section 3.8.13); isampler / usampler come with ES 3.00
     aniso = min(float(tex._max_anisotropy), TF.MAX_ANISOTROPY)
     return TextureSnapshot(
         target, levels, tex._min_filter, tex._mag_filter, tex._wrap_s, tex._wrap_t,
@@ -118,10 +121,19 @@ class DrawAPI:
 
     def _run_plan(self: Any, plan: _DrawPlan | bool | None, draw_id: int = 0) -> None:
         """Execute a validated draw; ``draw_id`` is its index in a multi-draw (gl_DrawID)."""
-        if isinstance(plan, _DrawPlan):
-            self._submit_draw(plan.prepared, plan.mode, plan.count, first=plan.first,
-                              indices=plan.indices, instances=plan.instances,
-                              draw_index=draw_id)
+        if not isinstance(plan, _DrawPlan):
+            return
+        if plan.restart is not None:  # ES 3.0.6 section 2.9: each run between restarts
+            cuts = np.flatnonzero(plan.indices == plan.restart)
+            for run in np.split(plan.indices, cuts):
+                run = run[run != plan.restart]
+                if run.size:
+                    self._submit_draw(plan.prepared, plan.mode, int(run.size), first=0,
+                                      indices=run, instances=plan.instances,
+                                      draw_index=draw_id)
+            return
+        self._submit_draw(plan.prepared, plan.mode, plan.count, first=plan.first,
+                          indices=plan.indices, instances=plan.instances, draw_index=draw_id)
 
     def _plan_arrays(
         self: Any, fn: str, mode: int, first: int, count: int, primcount: int,
@@ -191,13 +203,26 @@ class DrawAPI:
         if drawn == 0:
             return True
         indices = np.frombuffer(ebuf._data, dtype=dtype, count=n, offset=off).astype(np.int64)
-        highest = int(indices.max())
+        restart = self._restart_index(dtype)
+        if restart is not None and (indices == restart).any():  # WebGL 2 primitive restart
+            live = indices[indices != restart]
+            if live.size == 0:
+                return True  # only restarts: nothing is drawn
+            highest = int(live.max())
+        else:
+            restart = None
+            highest = int(indices.max())
         if not self._check_attrib_ranges(prepared, highest, fn, inst):
             return None
         if max(n, highest + 1) * inst > limits.MAX_DRAW_COUNT:  # after every spec check
             self._error(E.OUT_OF_MEMORY, f"{fn}: too many indices or vertices")
             return None
-        return _DrawPlan(prepared, md, n, 0, indices, inst)
+        return _DrawPlan(prepared, md, n, 0, indices, inst, restart)
+
+    def _restart_index(self: Any, dtype: np.dtype) -> int | None:
+        """The index that restarts primitives (WebGL 2: always the type's maximum); None in
+        WebGL 1, where it is an ordinary index."""
+        return None
 
     def _check_draw_start(
         self: Any, fn: str, mode: int, primcount: int, instanced: bool, state: tuple | None,
@@ -389,10 +414,16 @@ class DrawAPI:
                     return None
                 key = (unit, slot.gl_type)
                 if key not in cache:
-                    cache[key] = texture_snapshot(tex, slot.gl_type, self)
+                    cache[key] = texture_snapshot(self._sampled_texture(tex, unit),
+                                                  slot.gl_type, self)
                 snaps.append(cache[key])
             out[slot.base_name] = snaps
         return out
+
+    def _sampled_texture(self: Any, tex: WebGLTexture | None, unit: int) -> Any:
+        """The texture a unit samples with its filter and wrap parameters (a WebGL 2
+        context's sampler objects override them: samplers.py)."""
+        return tex
 
     def _submit_draw(
         self: Any, prepared: tuple, mode: int, count: int, *, first: int,
@@ -430,8 +461,13 @@ class DrawAPI:
             on_timeout=timeout_handler(self, getattr(self._program.current, "_id", 0),
                                        self._draw_counter),
         )
+        self._dispatch_draw(call)
+
+    def _dispatch_draw(self: Any, call: DrawCall) -> None:
+        """Hand a validated draw to the renderer (a WebGL 2 context captures transform
+        feedback and honours RASTERIZER_DISCARD here: transform_feedback.py)."""
         self.renderer.draw(call)
-        self._mark_default_dirty(target)
+        self._mark_default_dirty(call.target)
 
     # -- readPixels -------------------------------------------------------------------------
     def readPixels(
@@ -565,3 +601,4 @@ class _DrawPlan:
     first: int
     indices: np.ndarray | None
     instances: int
+    restart: int | None = None  # WebGL 2: the index value that cuts the primitives

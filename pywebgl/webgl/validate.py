@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from pywebgl.webgl import enums as E
+from pywebgl.webgl import formats_webgl2
 from pywebgl.webgl.objects import (
     CUBE_FACES,
     Attachment,
@@ -233,8 +234,9 @@ def _mip_complete(levels: dict, base_w: int, base_h: int, fmt: int, gl_type: int
         w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
 
 
-def texture_complete(tex: WebGLTexture) -> bool:
-    """ES 2.0.25 section 3.7.10 plus WebGL's NPOT rule (section 5.14.8 / ES 3.8.2)."""
+def texture_complete(tex: WebGLTexture, npot_ok: bool = False) -> bool:
+    """ES 2.0.25 section 3.7.10 plus WebGL's NPOT rule (section 5.14.8 / ES 3.8.2);
+    ``npot_ok``: a WebGL 2 context, where ES 3.0 has no NPOT restriction."""
     if not tex._faces:
         return False
     base = tex._faces[0].get(0)
@@ -251,7 +253,7 @@ def texture_complete(tex: WebGLTexture) -> bool:
                 return False
     mipmapped = tex._min_filter not in (E.NEAREST, E.LINEAR)
     npot = not (is_pot(base.width) and is_pot(base.height))
-    if npot and (
+    if npot and not npot_ok and (
         mipmapped or tex._wrap_s != E.CLAMP_TO_EDGE or tex._wrap_t != E.CLAMP_TO_EDGE
     ):
         return False
@@ -334,6 +336,8 @@ def ext_format(table: dict, key: Any, exts: Any) -> str | None:
 
 def color_format_of(att: Attachment, exts: Any = frozenset()) -> str | None:
     """The stored format string of a colour attachment, None if not colour-renderable."""
+    if "WEBGL2" in exts:  # a WebGL 2 context's formats (formats_webgl2.py)
+        return formats_webgl2.color_format_of(att, exts)
     obj = att.obj
     if isinstance(obj, WebGLRenderbuffer):
         f = obj._internal_format
@@ -360,6 +364,8 @@ def framebuffer_status(fb: WebGLFramebuffer, exts: Any = frozenset()) -> int:
     """checkFramebufferStatus for a framebuffer object (ES 2.0.25 section 4.4.5, WebGL 1.0
     section 6.6); ``exts``: the context's enabled extensions (formats they make renderable,
     WEBGL_draw_buffers' colour points, WEBGL_depth_texture)."""
+    if "WEBGL2" in exts:  # a WebGL 2 context's rules (formats_webgl2.py)
+        return formats_webgl2.framebuffer_status(fb, exts)
     atts = fb._attachments
     if not atts:
         return E.FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT
