@@ -83,6 +83,20 @@ class SetupCache:
     gather: tuple | None = None  # the same as contiguous gather columns: _gather_tables
     # primitive index -> its constant varying components (False: none): _flat_components
     flat_components: dict[int, Any] = field(default_factory=dict)
+    # the flat varyings' values per set-up primitive (t, F): interpolate._copy_flat
+    flat_rows: np.ndarray | None = None
+
+
+@dataclass
+class FlatVaryings:
+    """Flat varying columns of a draw (ES 3.0 section 2.18 "Flatshading"): ``values[p]`` are
+    the provoking vertex's bits for assembled primitive ``p`` (before clipping, so clipped
+    pieces keep them); a set-up primitive ``prim`` reads row ``prim // per_prim`` (3 for the
+    edges of WEBGL_polygon_mode LINE, whose lines are numbered 3 prim + edge)."""
+
+    columns: np.ndarray  # (F,) int64 columns of the packed (n, V) block
+    values: np.ndarray  # (P, F) float32 bit patterns, one row per assembled primitive
+    per_prim: int = 1
 
 
 @dataclass
@@ -111,6 +125,9 @@ class PrimitiveSetup:
     # Lines (kind 2): window endpoints (snapped, float64 pixels).
     line_ends: np.ndarray | None = None  # (t, 4) float64 x0, y0, x1, y1
     draw_id: int = 0
+    # GLSL ES 3.00 flat varyings (interpolate.flat_varyings): their packed columns and the
+    # provoking vertex's values per assembled primitive, copied into every fragment
+    flat: FlatVaryings | None = None
     cache: SetupCache = field(default_factory=SetupCache, init=False, repr=False, compare=False)
 
     @property

@@ -3,6 +3,9 @@
 ES 2.0.25 section 3.5.1 (eq. 3.8): with screen-space barycentrics b_i and clip w_i, a varying
 is ``sum(b_i v_i / w_i) / sum(b_i / w_i)``; window z is interpolated linearly (``sum(b_i z_i)``,
 a plane per primitive).  Lines use t along the segment (eq. 3.6), points the vertex values.
+GLSL ES 3.00 ``flat`` varyings are not interpolated: every fragment of a primitive copies the
+provoking vertex's bits (``flat_varyings``, ES 3.0 section 2.18), whichever way (NumPy or the
+compiled kernel) the other columns were computed.
 ``gl_FragCoord`` is (x + 0.5, y + 0.5, z, 1/w) with 1/w the interpolated ``sum(b_i / w_i)``.
 
 Interpolation is evaluated analytically at any pixel, so helper lanes of a quad (pixels the
@@ -16,7 +19,14 @@ import math
 
 import numpy as np
 
-from pywebgl.pipeline.batches import KIND_POINT, FragmentBatch, PrimitiveSetup, WindowVertices
+from pywebgl.pipeline.batches import (
+    KIND_POINT,
+    FlatVaryings,
+    FragmentBatch,
+    PrimitiveBatch,
+    PrimitiveSetup,
+    WindowVertices,
+)
 from pywebgl.pipeline.framebuffer import depth_is_float, quantize_depth
 
 _QUAD_DX = np.array([0, 1, 0, 1], dtype=np.int64)
@@ -527,6 +537,40 @@ def _planes_into(out, tmp, setup, rows, tri, pxf, pyf, runs) -> np.ndarray:
     return out
 
 
+def flat_columns(slots) -> np.ndarray:
+    """The packed columns of the ``flat`` varyings among ``VaryingSlot``s ``slots``."""
+    cols = [c for v in slots if getattr(v, "flat", False)
+            for c in range(v.offset, v.offset + v.components)]
+    return np.array(cols, dtype=np.int64)
+
+
+def flat_varyings(columns: np.ndarray, prims: PrimitiveBatch, varyings: np.ndarray,
+                  per_prim: int = 1) -> FlatVaryings | None:
+    """The flat values of the assembled ``prims`` (before clipping): the provoking vertex is
+    the last of each primitive (ES 3.0 section 2.18, table 2.12: vertex 3i of independent
+    triangles, i+2 of strips and fans, 2i of lines, i+1 of line strips and loops -- the
+    loop's closing segment (n, 1) ends on vertex 1 -- and the point itself), which is
+    ``verts[:, -1]`` in ``assemble``'s order.  Rows are indexed by ``prim``."""
+    if columns.size == 0 or prims.verts.shape[0] == 0:
+        return None
+    values = np.zeros((int(prims.prim.max()) + 1, columns.size), np.float32)
+    values[prims.prim] = varyings[prims.verts[:, -1]][:, columns]
+    return FlatVaryings(columns, values, per_prim)
+
+
+def _copy_flat(setup: PrimitiveSetup, tri: np.ndarray, vary: np.ndarray) -> np.ndarray:
+    """Overwrite the flat columns of lanes ``tri`` with their primitive's values (a copy of
+    the bits: int/uint varyings travel as float32 patterns that arithmetic would alter)."""
+    flat = setup.flat
+    rows = setup.cache.flat_rows
+    if rows is None:
+        rows = setup.cache.flat_rows = flat.values.take(setup.prim // flat.per_prim, axis=0)
+    if not vary.flags.writeable:
+        vary = np.array(vary)
+    vary[:, flat.columns] = rows.take(tri, axis=0)
+    return vary
+
+
 def build_fragments(
     setup: PrimitiveSetup,
     win: WindowVertices,
@@ -554,8 +598,11 @@ def build_fragments(
     point = setup.kind == KIND_POINT
     bary = not point and bool(nvar or need_frag_coord)
     if compiled and bary and tri.dtype == px.dtype == py.dtype == np.int64:
-        return _build_compiled(setup, win, varyings, tri, px, py, covered, quads, need_z,
-                               need_frag_coord)  # fmt: skip
+        batch = _build_compiled(setup, win, varyings, tri, px, py, covered, quads, need_z,
+                                need_frag_coord)  # fmt: skip
+        if setup.flat is not None:
+            batch.varyings = _copy_flat(setup, tri, batch.varyings)
+        return batch
     runs = _runs(tri) if (need_z or bary) else None
     z = _flat_z_lanes(setup, tri, px, py, runs) if need_z else None
     # planes evaluated together as rows of one (k, m) array: b1, b2 (barycentrics), z
@@ -610,6 +657,8 @@ def build_fragments(
             vary = _varyings(setup, (iw, v0, d), tri, lam, runs)
     if vary is None:
         vary = np.empty((m, 0), np.float32)
+    elif setup.flat is not None:
+        vary = _copy_flat(setup, tri, vary)
     if need_frag_coord:
         frag_coord = np.empty((m, 4), np.float32)
         frag_coord[:, 0] = pxf + 0.5

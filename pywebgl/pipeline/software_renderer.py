@@ -73,6 +73,8 @@ from pywebgl.pipeline.interpolate import (
     _plane_table,
     _uniform_front,
     build_fragments,
+    flat_columns,
+    flat_varyings,
     make_quads,
     plane_z_keys,
     plane_z_sort_keys,
@@ -329,7 +331,11 @@ class SoftwareRenderer:
         # 3. primitive assembly
         prims = assemble(call.mode, vb.elements, call.draw_id, vb.instances)
         edges = None
-        if prims.kind == KIND_TRIANGLE and line_mode(state):  # WEBGL_polygon_mode LINE
+        polygon_lines = prims.kind == KIND_TRIANGLE and line_mode(state)
+        # GLSL ES 3.00 flat varyings: the provoking vertices, before clipping (ES 3.0 2.18)
+        flat_cols = flat_columns(getattr(call.executable, "varyings", ()))
+        flat = flat_varyings(flat_cols, prims, vb.varyings, 3 if polygon_lines else 1)
+        if polygon_lines:  # WEBGL_polygon_mode LINE
             prims, edges = triangle_edges(vb, prims, state, target.depth_bits)
         if trace:
             trace("primitives", call.draw_id, prims)
@@ -362,6 +368,7 @@ class SoftwareRenderer:
             setup = setup_triangles(
                 prims, win, state, rect, target.depth_bits, compiled=self.compiled
             )
+        setup.flat = flat
         if trace:
             trace("setup", call.draw_id, setup)
         if setup.count == 0:
