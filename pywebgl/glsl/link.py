@@ -275,6 +275,14 @@ class ProgramExecutable:
         self.may_discard = bool(fs_unit.may_discard)
         self.frag_outputs = int(fs_unit.frag_outputs)  # WEBGL_draw_buffers
         self.writes_frag_depth = bool(fs_unit.writes_frag_depth)  # EXT_frag_depth
+        # GLSL ES 3.00 fragment outputs, name -> location (getFragDataLocation); an array
+        # answers for its elements too, "o[i]" -> location + i (ES 3.0 section 3.9.2.3)
+        self.frag_data_locations: dict[str, int] = {}
+        for s in getattr(fs_unit, "frag_outputs_es3", ()):
+            loc = int(s.location or 0)
+            self.frag_data_locations[s.name] = loc
+            for i in range(s.type.array or 0):
+                self.frag_data_locations[f"{s.name}[{i}]"] = loc + i
         # GLSL ES 3.00: the vertex built-ins run_vertex(builtins=...) must supply
         self.vertex_builtins = tuple(sorted({"gl_VertexID", "gl_InstanceID"}
                                             & set(vs_unit.builtins_used)))
