@@ -184,6 +184,32 @@ class UniformSlot:
     type_name: str
     size: int
     is_array: bool
+    # GLSL ES 3.00 uniform block members (ES 3.0.6 section 2.12.6, getActiveUniforms): the
+    # index of their block in ``LinkResult.active_blocks`` and their std140 layout in bytes;
+    # -1 (and False) for the default block's uniforms, which have locations instead
+    block_index: int = -1
+    block_offset: int = -1
+    array_stride: int = -1
+    matrix_stride: int = -1
+    row_major: bool = False
+
+
+@dataclass(frozen=True)
+class UniformBlock:
+    """One active uniform block as the WebGL 2 queries list it.  An instance array
+    ``uniform B { ... } b[2]`` is two blocks, ``B[0]`` and ``B[1]``, sharing the active
+    uniforms ``B.m`` (the kernels read ``B[0].m`` / ``B[1].m``).  Every std140 block and all its
+    members are active, as in ANGLE (only ``packed`` blocks, which WebGL 2.0 forbids, may be
+    optimised away)."""
+
+    name: str
+    data_size: int  # UNIFORM_BLOCK_DATA_SIZE (std140)
+    uniform_indices: tuple[int, ...]  # its members' indices into LinkResult.uniforms
+    vertex: bool  # declared by the vertex shader (UNIFORM_BLOCK_REFERENCED_BY_VERTEX_SHADER)
+    fragment: bool
+    # what the draw decodes from the bound buffer: (the kernels' ``uniforms`` key, e.g.
+    # "B.m" or "B[1].m", without an array's "[0]"; its ``blocks_es3.BlockMember`` layout)
+    members: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -320,3 +346,5 @@ class LinkResult:
     # members with std140 offsets/strides), vertex shader's first, each name once; their
     # members' values go in ``uniforms`` under the GL names ("Block.member")
     uniform_blocks: list = field(default_factory=list)
+    # the same blocks as the API layer lists them (``UniformBlock``; instance arrays per element)
+    active_blocks: list[UniformBlock] = field(default_factory=list)

@@ -571,4 +571,5 @@ def _link(vs: CompiledShader, fs: CompiledShader, bindings: dict[str, int]) -> L
     for unit in (vu, fu):
         for b in getattr(unit, "blocks", []):
             blocks.setdefault(b.name, b)
-    return LinkResult(True, "", attributes, uslots, exe, list(blocks.values()))
+    api_blocks, uslots = link_es3.active_blocks(vu, fu, uslots)
+    return LinkResult(True, "", attributes, uslots, exe, list(blocks.values()), api_blocks)

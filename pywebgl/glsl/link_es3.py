@@ -9,7 +9,8 @@ shader is 3.00:
   (4.6.1: only the output's qualifier counts, unlike 1.00);
 * ``layout(location = N)`` of a vertex input takes precedence over ``bindAttribLocation``
   (ES 3.0 section 2.12.5);
-* uniform blocks of the same name must match (``blocks_es3.blocks_match``).
+* uniform blocks of the same name must match (``blocks_es3.blocks_match``);
+* every std140 block and all its members are active (``active_blocks``).
 """
 
 from __future__ import annotations
@@ -55,3 +56,46 @@ def block_errors(vu: Any, fu: Any) -> list[str]:
             errors.append(f"uniform block '{b.name}' differs between the vertex and fragment "
                           "shaders (members, types, precisions, layout)")
     return errors
+
+
+
+def active_blocks(vu: Any, fu: Any, slots: list) -> tuple[list, list]:
+    """The program's ``interface.UniformBlock``s, and its uniform slots with the block
+    members renamed as GL lists them (ES 3.0.6 section 2.12.6): ``member`` for a block
+    without instance name, ``Block.member`` with one -- once for an instance array, whose
+    elements are the blocks ``Block[i]`` -- every member present, carrying its block index
+    and std140 layout."""
+    from .interface import BASIC_TYPES, UniformBlock, UniformSlot
+
+    infos: dict[str, Any] = {}
+    for unit in (vu, fu):
+        for info in getattr(unit, "blocks", []):
+            infos.setdefault(info.name, info)
+    mine = tuple(f"{n}{c}" for n in infos for c in ".[")
+    out_slots = [s for s in slots if not s.base_name.startswith(mine)]
+    declared = [{b.name for b in getattr(u, "blocks", [])} for u in (vu, fu)]
+    blocks: list = []
+    for info in infos.values():
+        first = len(blocks)
+        indices = []
+        for m in info.members:
+            gl_name = m.name if info.instance is not None else m.name[len(info.name) + 1:]
+            is_array = m.name.endswith("[0]")  # (a basic-type array leaf)
+            key = m.name[:-3] if is_array else m.name
+            indices.append(len(out_slots))
+            out_slots.append(UniformSlot(
+                gl_name, key if info.array_size is None else gl_name,
+                BASIC_TYPES[m.type_name][0], m.type_name, m.array_size, is_array,
+                block_index=first, block_offset=m.offset, array_stride=m.array_stride,
+                matrix_stride=m.matrix_stride, row_major=m.row_major))
+        elements = [None] if info.array_size is None else list(range(info.array_size))
+        for i in elements:
+            name = info.name if i is None else f"{info.name}[{i}]"
+            members = []
+            for m in info.members:  # the kernels' keys: "Block.m", "Block[i].m"
+                key = name + m.name[len(info.name):]
+                members.append((key[:-3] if key.endswith("[0]") else key, m))
+            blocks.append(UniformBlock(name, info.size, tuple(indices),
+                                       info.name in declared[0], info.name in declared[1],
+                                       tuple(members)))
+    return blocks, out_slots

@@ -347,7 +347,9 @@ class ProgramAPI:
             return None
         if V.is_reserved_name(name) or name.startswith("gl_"):
             return None
-        slots = program._link.uniforms
+        # uniform block members have no location (ES 3.0.6 section 2.12.6): they come from
+        # the bound uniform buffer
+        slots = [s for s in program._link.uniforms if getattr(s, "block_index", -1) < 0]
         for slot in slots:
             if slot.base_name == name:
                 return WebGLUniformLocation(program, slot, 0, program._link_generation)

@@ -3,13 +3,13 @@ WebGL 2.0 section 3.7.8): uniform*ui(v), the non-square uniformMatrix*fv, transp
 matrices, the srcOffset/srcLength forms of every vector setter, getFragDataLocation and the
 uniform-block queries.
 
-GLSL ES 1.00 programs (what the compiler builds until GLSL ES 3.00 lands) have no uint
-uniforms, no non-square matrices, no user-declared fragment outputs and no uniform blocks,
-so on them: uniform*ui sets bool uniforms (ES 3.0.6 section 2.12.6) and is INVALID_OPERATION
-for the rest, getFragDataLocation is -1, ACTIVE_UNIFORM_BLOCKS is 0, every block index is
-INVALID_VALUE and getUniformBlockIndex answers INVALID_INDEX.  The code reads the linked
-program's uniform slots, so GLSL ES 3.00 programs get the same rules once the compiler
-declares their types (``api_programs._CATEGORY`` knows them already).
+GLSL ES 1.00 programs have no uint uniforms, no non-square matrices, no user-declared
+fragment outputs and no uniform blocks, so on them: uniform*ui sets bool uniforms (ES 3.0.6
+section 2.12.6) and is INVALID_OPERATION for the rest, getFragDataLocation is -1,
+ACTIVE_UNIFORM_BLOCKS is 0, every block index is INVALID_VALUE and getUniformBlockIndex
+answers INVALID_INDEX.  GLSL ES 3.00 programs answer from the executable's
+``frag_data_locations`` and the link's ``active_blocks`` / uniform slots (std140 layout);
+``uniform_buffers.py`` feeds the blocks at draw time.
 """
 
 from __future__ import annotations
@@ -99,7 +99,7 @@ class Webgl2ProgramAPI:
 
     # -- uniform blocks and uniform reflection (ES 3.0.6 section 2.12.6) -------------------
     def _blocks(self: Any, program: WebGLProgram) -> list[Any]:
-        return list(getattr(program._link, "uniform_blocks", None) or [])
+        return list(getattr(program._link, "active_blocks", None) or [])
 
     def getUniformBlockIndex(self: Any, program: WebGLProgram, uniformBlockName: str) -> int:  # noqa: N803
         if not isinstance(uniformBlockName, str):
@@ -160,7 +160,10 @@ class Webgl2ProgramAPI:
         index = {}
         for i, slot in enumerate(slots):
             index.setdefault(slot.name, i)
-            index.setdefault(slot.base_name, i)
+            # an array by its name without "[0]" too; block members by their GL name only
+            # (their base_name is the kernels' key, "Block.member")
+            short = slot.name[:-3] if slot.is_array else slot.name
+            index.setdefault(short if slot.block_index >= 0 else slot.base_name, i)
         return [index.get(n, E2.INVALID_INDEX) for n in names]
 
     def getActiveUniforms(self: Any, program: WebGLProgram, uniformIndices: Any,

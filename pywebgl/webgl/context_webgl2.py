@@ -62,6 +62,7 @@ from pywebgl.webgl.state_webgl2 import (
 )
 from pywebgl.webgl.sync import SyncAPI
 from pywebgl.webgl.transform_feedback import TransformFeedbackAPI
+from pywebgl.webgl.uniform_buffers import UniformBufferDrawAPI
 
 TF_BINDINGS = limits.MAX_TRANSFORM_FEEDBACK_SEPARATE_ATTRIBS
 CORE_EXTENSIONS = frozenset({
@@ -87,6 +88,7 @@ class WebGL2RenderingContext(
     Texture3DAPI,
     BlitAPI,
     Webgl2ProgramAPI,
+    UniformBufferDrawAPI,
     Webgl2ParameterAPI,
     SamplerAPI,
     QueryAPI,

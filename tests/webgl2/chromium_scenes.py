@@ -609,6 +609,105 @@ def texture_level_range(gl: Any) -> None:
     gl.viewport(0, 0, W, H)
 
 
+FLAT_VS = """#version 300 es
+in vec4 aPosition;
+uniform uint uSalt;
+flat out uint k;
+void main() {
+  k = uint(gl_VertexID) * 3u + uSalt;
+  gl_Position = aPosition;
+  gl_PointSize = 3.0;
+}"""
+FLAT_FS = """#version 300 es
+precision highp float;
+flat in uint k;
+out vec4 o;
+void main() { o = vec4((uvec4(k) >> uvec4(0u, 8u, 16u, 24u)) & 255u) / 255.0; }"""
+BLOCK_VS = """#version 300 es
+in vec4 aPosition;
+uniform Offset { vec2 shift; vec3 unused; };
+void main() { gl_Position = aPosition + vec4(shift, 0, 0); }"""
+BLOCK_FS = """#version 300 es
+precision highp float;
+uniform Material {
+  vec4 colour;
+  layout(row_major) mat2 swap;
+  float weights[2];
+  ivec2 signs;
+  bool on;
+} material;
+out vec4 o;
+void main() {
+  vec2 rg = material.swap * material.colour.rg;
+  float a = material.on ? float(material.signs.x + material.signs.y) : 0.0;
+  o = vec4(rg, material.weights[0] + material.weights[1], a);
+}"""
+
+
+def flat_varyings_and_uniform_blocks(gl: Any) -> None:
+    """GLSL ES 3.00 flat varyings (the provoking vertex of triangles, strips, fans, lines,
+    loops, points and clipped pieces, integer bits as colour bytes) and uniform blocks read
+    from buffers at std140 offsets, with the draws refused for missing/small buffers."""
+    prog = build_program(gl, FLAT_VS, FLAT_FS, attributes=["aPosition"], check=False)
+    salt = gl.getUniformLocation(prog, "uSalt")
+    gl.clearColor(0, 0, 0, 0)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    cells = [  # (mode, xy per vertex, salt) drawn into a 4 x 2 grid of 8 x 16 cells
+        (gl.TRIANGLE_STRIP, [-1, -1, 1, -1, -1, 1, 1, 1, 1, 0.5], 0x7F800001),
+        (gl.TRIANGLE_FAN, [0, 0, 1, -1, 1, 1, -1, 1, -1, -1], 0xFFC00001),
+        (gl.TRIANGLES, [-1, -1, 1, -1, -1, 1, 1, 1, -1, 1, 1, -1], 0x80000000),
+        (gl.LINES, [-1, -0.9375, 1, -0.9375, -1, 0.0625, 1, 0.0625], 0x01020304),
+        (gl.LINE_STRIP, [-1, -0.4375, 1, -0.4375, -0.25, 0.9], 0x00000001),
+        (gl.LINE_LOOP, [-0.75, -0.8125, 0.75, -0.8125, 0.75, 0.8125, -0.75, 0.8125],
+         0x11223344),
+        (gl.POINTS, [-0.5, -0.5, 0.5, 0.5, -0.25, 0.75], 0x55667788),
+    ]
+    for i, (mode, xy, s) in enumerate(cells):
+        gl.viewport((i % 4) * 8, (i // 4) * 16, 8, 16)
+        verts = np.array(xy, np.float32).reshape(-1, 2)
+        _array(gl, 0, np.concatenate([verts, np.zeros_like(verts),
+                                      np.ones((len(verts), 1), np.float32)], axis=1)
+               [:, [0, 1, 2, 4]], 4)
+        gl.uniform1ui(salt, s)
+        gl.drawArrays(mode, 0, len(verts))
+    # a triangle through the near plane (w < 0 behind the eye): clipped pieces keep k(2)
+    gl.viewport(24, 16, 8, 16)
+    _array(gl, 0, [-1, -1, 0, 1, 3, -1, 0.5, 1, -0.5, 1.5, 0, -0.5], 4)
+    gl.uniform1ui(salt, 0xFFFFFFF0)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    gl.getError()
+    _read(gl)
+
+    prog = build_program(gl, BLOCK_VS, BLOCK_FS, attributes=["aPosition"], check=False)
+    gl.viewport(0, 0, W, H)
+    _array(gl, 0, [-1, -1, 0, 1, 0, -1, 0, 1, -1, 1, 0, 1], 4)
+    gl.uniformBlockBinding(prog, gl.getUniformBlockIndex(prog, "Material"), 3)
+    gl.uniformBlockBinding(prog, gl.getUniformBlockIndex(prog, "Offset"), 1)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)  # no buffers yet: INVALID_OPERATION
+    gl.getError()
+    mat = np.zeros(24, np.float32)  # std140: colour 0, swap 16 (rows), weights 48/64,
+    mat[0:4] = [0.2, 0.6, 0, 0]      # signs 80, on 88; 96 bytes
+    mat[4:6], mat[8:10] = [0, 1], [1, 0]
+    mat[12], mat[16] = 0.25, 0.5
+    mat.view(np.int32)[20:22] = [-2, 3]
+    mat.view(np.uint32)[22] = 7
+    buf = gl.createBuffer()
+    gl.bindBuffer(gl.UNIFORM_BUFFER, buf)
+    gl.bufferData(gl.UNIFORM_BUFFER, mat, gl.DYNAMIC_DRAW)
+    gl.bindBufferBase(gl.UNIFORM_BUFFER, 3, buf)
+    shift = np.zeros(64 + 8, np.float32)  # a second 256-byte slot holds shift (0.5, 0.25)
+    shift[0:2], shift[64:66] = [9, 9], [0.5, 0.25]
+    sbuf = gl.createBuffer()
+    gl.bindBuffer(gl.UNIFORM_BUFFER, sbuf)
+    gl.bufferData(gl.UNIFORM_BUFFER, shift, gl.DYNAMIC_DRAW)
+    gl.bindBufferRange(gl.UNIFORM_BUFFER, 1, sbuf, 256, 16)  # 16 < 32: INVALID_OPERATION
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    gl.getError()
+    gl.bindBufferRange(gl.UNIFORM_BUFFER, 1, sbuf, 256, 32)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    gl.getError()
+
+
 @dataclass
 class Scene:
     fn: Any
@@ -630,6 +729,7 @@ SCENES: dict[str, Scene] = {
     "texture_level_range": Scene(texture_level_range, 0, "exact"),
     "primitive_restart": Scene(primitive_restart, 1,
                                "6 interpolated colours round the other way, <= 1"),
+    "flat_varyings_and_uniform_blocks": Scene(flat_varyings_and_uniform_blocks, 0, "exact"),
 }
 
 
