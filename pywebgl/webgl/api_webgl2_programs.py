@@ -98,6 +98,12 @@ class Webgl2ProgramAPI:
         return int(outputs.get(name, -1))
 
     # -- uniform blocks and uniform reflection (ES 3.0.6 section 2.12.6) -------------------
+    def linkProgram(self: Any, program: WebGLProgram) -> None:
+        super().linkProgram(program)  # type: ignore[misc]
+        if isinstance(program, WebGLProgram) and program._link_status:
+            # a successful link resets every block's binding to 0 (ES 3.0.6 section 2.12.6.4)
+            program._block_bindings = {}
+
     def _blocks(self: Any, program: WebGLProgram) -> list[Any]:
         return list(getattr(program._link, "active_blocks", None) or [])
 

@@ -167,7 +167,7 @@ def test_std140_offsets_of_a_uniform_block() -> None:
     assert info.size == 176
 
 
-def test_block_members_are_read_under_their_gl_names() -> None:
+def test_block_members_are_read_under_their_block_keys() -> None:
     src = HEAD + ("uniform Light { vec4 color; float k[2]; };\n"
                   "uniform Other { vec4 v; } inst;\n"
                   "out vec4 r;\nvoid main() { r = color * k[1] + inst.v; gl_Position = r; }\n")
@@ -178,7 +178,10 @@ def test_block_members_are_read_under_their_gl_names() -> None:
     out = cs.unit.code.fn(1, {}, uniforms, {}, {}, {}, False)
     assert np.asarray(out["varyings"]["r"]).tolist() == [[3, 5, 7, 9]]
     linked = link3(src, FS)
-    assert {u.name for u in linked.uniforms} >= {"Light.color", "Light.k[0]", "Other.v"}
+    # listed under their GL names (a member alone without an instance name, as the Khronos
+    # conformance2/buffers/uniform-buffers.html queries them), valued under the keys above
+    names = {(u.name, u.base_name) for u in linked.uniforms}
+    assert names >= {("color", "Light.color"), ("k[0]", "Light.k"), ("Other.v", "Other.v")}
 
 
 @pytest.mark.parametrize("decl, message", [

@@ -107,6 +107,8 @@ def test_block_and_member_queries_report_the_std140_layout():
     assert gl.getError() == gl.NO_ERROR
     gl.uniformBlockBinding(prog, 2, 0)
     assert gl.getError() == gl.INVALID_VALUE
+    gl.linkProgram(prog)  # a successful link resets the bindings
+    assert param(prog, mat, gl.UNIFORM_BLOCK_BINDING) == 0
 
 
 def _material_bytes(gl, prog, colour, weights, signs, on):
