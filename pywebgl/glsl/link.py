@@ -278,11 +278,15 @@ class ProgramExecutable:
         # GLSL ES 3.00 fragment outputs, name -> location (getFragDataLocation); an array
         # answers for its elements too, "o[i]" -> location + i (ES 3.0 section 3.9.2.3)
         self.frag_data_locations: dict[str, int] = {}
+        # and location -> "float" | "int" | "uint": the type a draw buffer must match
+        self.frag_output_kinds: dict[int, str] = {}
         for s in getattr(fs_unit, "frag_outputs_es3", ()):
             loc = int(s.location or 0)
             self.frag_data_locations[s.name] = loc
             for i in range(s.type.array or 0):
                 self.frag_data_locations[f"{s.name}[{i}]"] = loc + i
+            for i in range(s.type.array or 1):
+                self.frag_output_kinds[loc + i] = s.type.element().kind
         # GLSL ES 3.00: the vertex built-ins run_vertex(builtins=...) must supply
         self.vertex_builtins = tuple(sorted({"gl_VertexID", "gl_InstanceID"}
                                             & set(vs_unit.builtins_used)))

@@ -48,6 +48,7 @@ from pywebgl.webgl.context import WebGLRenderingContext
 from pywebgl.webgl.context_factory import register_context_factory
 from pywebgl.webgl.enums_webgl2 import WebGL2Constants
 from pywebgl.webgl.formats_webgl2 import WEBGL2
+from pywebgl.webgl.fragment_output_types import FragmentOutputTypeDrawAPI
 from pywebgl.webgl.objects_webgl2 import WebGLTransformFeedback
 from pywebgl.webgl.parameters_webgl2 import Webgl2ParameterAPI
 from pywebgl.webgl.queries import OcclusionRenderer, QueryAPI
@@ -89,6 +90,7 @@ class WebGL2RenderingContext(
     BlitAPI,
     Webgl2ProgramAPI,
     UniformBufferDrawAPI,
+    FragmentOutputTypeDrawAPI,
     Webgl2ParameterAPI,
     SamplerAPI,
     QueryAPI,

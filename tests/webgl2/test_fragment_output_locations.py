@@ -1,7 +1,8 @@
 """getFragDataLocation reports the locations of a GLSL ES 3.00 program's fragment outputs
 (ES 3.0.6 section 3.9.2.3, WebGL 2.0 section 3.7.7): -1 for unknown names and for GLSL ES
 1.00 programs (gl_FragColor / gl_FragData are built-ins), INVALID_OPERATION before a
-successful link; the outputs land in the draw buffers of those locations."""
+successful link; the outputs land in the draw buffers of those locations, and integer
+outputs into a non-integer draw buffer fail the draw (WebGL 2.0)."""
 
 from __future__ import annotations
 
@@ -84,3 +85,30 @@ def test_outputs_reach_the_draw_buffers_of_their_locations():
     # location 1 has no output: its buffer's contents are undefined (ES 3.0 section 3.9.2.3);
     # locations 0 and 2 get exactly their outputs
     assert got[0] == [255, 0, 0, 255] and got[2] == [0, 0, 255, 255]
+
+
+def test_integer_outputs_into_a_non_integer_draw_buffer_fail_the_draw():
+    gl = context(4, 4)
+    program(gl, VS, """#version 300 es
+precision mediump float;
+layout(location = 0) out uvec4 o;
+void main() { o = uvec4(1u, 2u, 300u, 4u); }""", {"p": 0})
+    attribute(gl, 0, [[-1, -1, 0, 1], [3, -1, 0, 1], [-1, 3, 0, 1]], 4)
+    gl.clearColor(0, 0, 1, 1)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    assert gl.getError() == gl.INVALID_OPERATION  # the RGBA8 drawing buffer
+    px = np.zeros((4, 4, 4), np.uint8)
+    gl.readPixels(0, 0, 4, 4, gl.RGBA, gl.UNSIGNED_BYTE, px)
+    assert (px.reshape(-1, 4) == [0, 0, 255, 255]).all()  # nothing drawn
+    # an integer output whose location has no draw buffer writes nothing and is no error
+    program(gl, VS, """#version 300 es
+precision mediump float;
+layout(location = 0) out vec4 c;
+layout(location = 1) out ivec4 i;
+void main() { c = vec4(1, 0, 0, 1); i = ivec4(-1); }""", {"p": 0})
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    assert gl.getError() == gl.NO_ERROR
+    gl.readPixels(0, 0, 4, 4, gl.RGBA, gl.UNSIGNED_BYTE, px)
+    assert (px.reshape(-1, 4) == [255, 0, 0, 255]).all()
+
