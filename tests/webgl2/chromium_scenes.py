@@ -647,7 +647,8 @@ void main() {
 def flat_varyings_and_uniform_blocks(gl: Any) -> None:
     """GLSL ES 3.00 flat varyings (the provoking vertex of triangles, strips, fans, lines,
     loops, points and clipped pieces, integer bits as colour bytes) and uniform blocks read
-    from buffers at std140 offsets, with the draws refused for missing/small buffers."""
+    from buffers at std140 offsets, with the draws refused for missing/small buffers; an
+    integer output into the RGBA8 drawing buffer."""
     prog = build_program(gl, FLAT_VS, FLAT_FS, attributes=["aPosition"], check=False)
     salt = gl.getUniformLocation(prog, "uSalt")
     gl.clearColor(0, 0, 0, 0)
@@ -704,6 +705,13 @@ def flat_varyings_and_uniform_blocks(gl: Any) -> None:
     gl.drawArrays(gl.TRIANGLES, 0, 3)
     gl.getError()
     gl.bindBufferRange(gl.UNIFORM_BUFFER, 1, sbuf, 256, 32)
+    gl.drawArrays(gl.TRIANGLES, 0, 3)
+    gl.getError()
+    # an unsigned integer output into the RGBA8 drawing buffer: INVALID_OPERATION
+    build_program(gl, BLOCK_VS.replace("uniform Offset { vec2 shift; vec3 unused; };",
+                                       "const vec2 shift = vec2(0);"),
+                  "#version 300 es\nprecision mediump float;\nout uvec4 o;\n"
+                  "void main() { o = uvec4(1u); }", attributes=["aPosition"], check=False)
     gl.drawArrays(gl.TRIANGLES, 0, 3)
     gl.getError()
 

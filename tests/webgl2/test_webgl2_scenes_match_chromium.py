@@ -31,8 +31,9 @@ EXPECTED_ERRORS = {
     "primitive_restart": [0, 0, 0, 0],
     "drawing_buffer_storage": [0, 0x0500, 0x0501, 0x0501, 0],
     "texture_level_range": [0],
-    # the flat draws, then uniform blocks: no buffers, a range too small, a good one
-    "flat_varyings_and_uniform_blocks": [0, 0x0502, 0x0502, 0],
+    # the flat draws, then uniform blocks: no buffers, a range too small, a good one; a uint
+    # output into the RGBA8 drawing buffer
+    "flat_varyings_and_uniform_blocks": [0, 0x0502, 0x0502, 0, 0x0502],
 }
 
 
