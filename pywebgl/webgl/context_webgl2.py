@@ -48,6 +48,7 @@ from pywebgl.webgl.context import WebGLRenderingContext
 from pywebgl.webgl.context_factory import register_context_factory
 from pywebgl.webgl.enums_webgl2 import WebGL2Constants
 from pywebgl.webgl.formats_webgl2 import WEBGL2
+from pywebgl.webgl.fragment_output_types import FragmentOutputTypeDrawAPI
 from pywebgl.webgl.objects_webgl2 import WebGLTransformFeedback
 from pywebgl.webgl.parameters_webgl2 import Webgl2ParameterAPI
 from pywebgl.webgl.queries import OcclusionRenderer, QueryAPI
@@ -62,6 +63,7 @@ from pywebgl.webgl.state_webgl2 import (
 )
 from pywebgl.webgl.sync import SyncAPI
 from pywebgl.webgl.transform_feedback import TransformFeedbackAPI
+from pywebgl.webgl.uniform_buffers import UniformBufferDrawAPI
 
 TF_BINDINGS = limits.MAX_TRANSFORM_FEEDBACK_SEPARATE_ATTRIBS
 CORE_EXTENSIONS = frozenset({
@@ -87,6 +89,8 @@ class WebGL2RenderingContext(
     Texture3DAPI,
     BlitAPI,
     Webgl2ProgramAPI,
+    UniformBufferDrawAPI,
+    FragmentOutputTypeDrawAPI,
     Webgl2ParameterAPI,
     SamplerAPI,
     QueryAPI,
