@@ -85,24 +85,37 @@ class TextureAPI:
         if t not in (E.TEXTURE_2D, E.TEXTURE_CUBE_MAP):
             self._error(E.INVALID_ENUM, "bindTexture: target")
             return
-        if texture is not None:
-            if not self._check_object(texture, WebGLTexture, "texture", bind=True):
-                return
-            if texture._target is not None and texture._target != t:
-                self._error(E.INVALID_OPERATION, "bindTexture: texture has another target")
-                return
-            if texture._target is None:
-                texture._set_target(t)
+        if not self._texture_bindable(texture, t):
+            return
         units = self._textures
         if t == E.TEXTURE_2D:
             units.binding_2d[units.active] = texture
         else:
             units.binding_cube[units.active] = texture
 
+    def _texture_bindable(self: Any, texture: WebGLTexture | None, t: int) -> bool:
+        """bindTexture's object checks: a live texture of this context whose first binding
+        fixes its target (ES 2.0.25 / 3.0.6 section 3.8.1); None always binds."""
+        if texture is None:
+            return True
+        if not self._check_object(texture, WebGLTexture, "texture", bind=True):
+            return False
+        if texture._target is not None and texture._target != t:
+            self._error(E.INVALID_OPERATION, "bindTexture: texture has another target")
+            return False
+        if texture._target is None:
+            texture._set_target(t)
+        return True
+
     # -- parameters ---------------------------------------------------------------------
-    def _texture_for_target(self: Any, target: Any, fn: str) -> WebGLTexture | None:
+    _TEXTURE_TARGETS: frozenset[int] = frozenset({E.TEXTURE_2D, E.TEXTURE_CUBE_MAP})
+
+    def _texture_for_target(self: Any, target: Any, fn: str,
+                            targets: frozenset[int] | None = None) -> WebGLTexture | None:
+        """The texture bound to ``target`` (one of ``targets``, by default every target of
+        the context), else None after INVALID_ENUM / INVALID_OPERATION."""
         t = V.to_int(target, "target")
-        if t not in (E.TEXTURE_2D, E.TEXTURE_CUBE_MAP):
+        if t not in (self._TEXTURE_TARGETS if targets is None else targets):
             self._error(E.INVALID_ENUM, f"{fn}: target")
             return None
         tex = self._bound_texture(t)

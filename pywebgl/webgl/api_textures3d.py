@@ -27,6 +27,8 @@ from pywebgl.webgl.api_textures import source_to_rgba
 from pywebgl.webgl.api_webgl2_textures import LAYERED, is_offset, is_view
 from pywebgl.webgl.objects import TextureLevel
 
+_LAYERED = frozenset(LAYERED)
+
 
 def _max_size(target: int) -> tuple[int, int]:
     """(largest width/height, largest depth) of a level 0."""
@@ -37,15 +39,8 @@ def _max_size(target: int) -> tuple[int, int]:
 
 class Texture3DAPI:
     def _layered_target(self: Any, target: Any, fn: str) -> tuple[int, Any] | None:
-        t = V.to_int(target, "target")
-        if t not in LAYERED:
-            self._error(E.INVALID_ENUM, f"{fn}: target")
-            return None
-        tex = self._bound_texture(t)
-        if tex is None:
-            self._error(E.INVALID_OPERATION, f"{fn}: no texture bound")
-            return None
-        return t, tex
+        tex = self._texture_for_target(target, fn, _LAYERED)
+        return None if tex is None else (V.to_int(target, "target"), tex)
 
     def _check_volume(self: Any, t: int, level: int, w: int, h: int, d: int, fn: str) -> bool:
         size, layers = _max_size(t)
@@ -271,15 +266,9 @@ class Texture3DAPI:
             if b != 0:
                 self._error(E.INVALID_VALUE, f"{fn}: border must be 0")
             return
-        raw = _compressed_bytes(self, data, srcOffset, srcLengthOverride, fn)
-        if raw is None:
+        layers = _compressed_layers(self, ifmt, data, srcOffset, srcLengthOverride, (w, h, d), fn)
+        if layers is None:
             return
-        per_layer = C.byte_length(fmt, w, h)
-        if raw.size != per_layer * d:
-            self._error(E.INVALID_VALUE, f"{fn}: data size does not match the dimensions")
-            return
-        layers = [C.decode(ifmt, raw[i * per_layer:(i + 1) * per_layer], w, h)
-                  for i in range(d)]
         self._flush_renderer()
         data3 = np.stack(layers) if layers else np.zeros((0, h, w, 4), np.uint8)
         tex._faces[0][lvl] = TextureLevel(w, h, ifmt, 0, data3, depth=d)
@@ -313,17 +302,30 @@ class Texture3DAPI:
         if x % bw or y % bh or (w % bw and x + w != lv.width) or (h % bh and y + h != lv.height):
             self._error(E.INVALID_OPERATION, f"{fn}: not on block boundaries")
             return
-        raw = _compressed_bytes(self, data, srcOffset, srcLengthOverride, fn)
-        if raw is None:
-            return
-        per_layer = C.byte_length(fmt, w, h)
-        if raw.size != per_layer * d:
-            self._error(E.INVALID_VALUE, f"{fn}: data size does not match the dimensions")
+        layers = _compressed_layers(self, f, data, srcOffset, srcLengthOverride, (w, h, d), fn)
+        if layers is None:
             return
         self._flush_renderer()
-        for i in range(d):
-            lv.data[z + i, y:y + h, x:x + w] = C.decode(f, raw[i * per_layer:(i + 1) * per_layer],
-                                                        w, h)
+        for i, layer in enumerate(layers):
+            lv.data[z + i, y:y + h, x:x + w] = layer
+
+
+def _compressed_layers(ctx: Any, ifmt: int, data: Any, src_offset: Any, length: Any,
+                       size: tuple[int, int, int], fn: str) -> list[np.ndarray] | None:
+    """The ``d`` decoded RGBA layers of a w x h x d compressed upload, or None after the GL
+    error (the data must hold exactly d images of the format's size, ES 3.0.6 section
+    3.8.6)."""
+    w, h, d = size
+    fmt = C.FORMATS[ifmt]
+    raw = _compressed_bytes(ctx, data, src_offset, length, fn)
+    if raw is None:
+        return None
+    per_layer = C.byte_length(fmt, w, h)
+    if raw.size != per_layer * d:
+        ctx._error(E.INVALID_VALUE, f"{fn}: data size does not match the dimensions")
+        return None
+    return [C.decode(ifmt, raw[i * per_layer:(i + 1) * per_layer], w, h)
+            for i in range(d)]
 
 
 def _compressed_bytes(ctx: Any, data: Any, src_offset: Any, length: Any,

@@ -195,16 +195,7 @@ class Webgl2BufferAPI:
             return
         wb._data[wo:wo + n] = rb._data[ro:ro + n]
 
-    def getBufferParameter(self: Any, target: int, pname: int) -> Any:
-        t, p = V.to_int(target), V.to_int(pname)
-        if t not in TARGETS or p not in (E.BUFFER_SIZE, E.BUFFER_USAGE):
-            self._error(E.INVALID_ENUM, "getBufferParameter: target/pname")
-            return None
-        buf = self._bound_buffer(t)
-        if buf is None:
-            self._error(E.INVALID_OPERATION, "getBufferParameter: no buffer bound")
-            return None
-        return int(buf._data.size) if p == E.BUFFER_SIZE else buf._usage
+    # getBufferParameter: BufferAPI's, over the WebGL 2 targets of _BUFFER_TARGETS
 
     # -- indexed bindings (ES 3.0.6 section 2.10.1.1) ----------------------------------------
     def _indexed(self: Any, target: int) -> list[Any]:

@@ -74,14 +74,8 @@ class Webgl2TextureAPI:
         if t not in LAYERED:
             super().bindTexture(target, texture)  # type: ignore[misc]
             return
-        if texture is not None:
-            if not self._check_object(texture, WebGLTexture, "texture", bind=True):
-                return
-            if texture._target is not None and texture._target != t:
-                self._error(E.INVALID_OPERATION, "bindTexture: texture has another target")
-                return
-            if texture._target is None:
-                texture._set_target(t)
+        if not self._texture_bindable(texture, t):
+            return
         table = self._units2.binding_3d if t == E2.TEXTURE_3D else self._units2.binding_2d_array
         table[self._textures.active] = texture
 
@@ -93,15 +87,7 @@ class Webgl2TextureAPI:
                     if t is texture:
                         table[i] = None
 
-    def _texture_for_target(self: Any, target: Any, fn: str) -> WebGLTexture | None:
-        t = V.to_int(target, "target")
-        if t not in TEXTURE_TARGETS:
-            self._error(E.INVALID_ENUM, f"{fn}: target")
-            return None
-        tex = self._bound_texture(t)
-        if tex is None:
-            self._error(E.INVALID_OPERATION, f"{fn}: no texture bound")
-        return tex
+    _TEXTURE_TARGETS = frozenset(TEXTURE_TARGETS)  # TextureAPI._texture_for_target checks these
 
     # -- parameters (ES 3.0.6 section 3.8.7, table 3.16) ------------------------------------
     def _tex_parameter(self: Any, target: Any, pname: Any, param: Any, fn: str) -> None:

@@ -124,6 +124,25 @@ class TimerState:
         self.pending.clear()
 
 
+TIMESTAMP_EXT = 0x8E28
+GPU_DISJOINT_EXT = 0x8FBB
+# getParameter pnames both timer-query extensions add (ParameterAPI.getParameter reads them
+# from the extension's ``_parameters``)
+PARAMETERS = {
+    TIMESTAMP_EXT: lambda ctx: timestamp(),
+    GPU_DISJOINT_EXT: lambda ctx: False,
+}
+
+
+def start(ctx: Any) -> None:
+    """A new timer-query extension object (first enable, or after a restore): no query is
+    active, so drop any timing wrapper and start with no queries."""
+    impl = ctx.__dict__.get("_renderer_impl")
+    if isinstance(impl, TimingRenderer):
+        ctx._renderer_impl = impl.inner
+    ctx._timer_queries = TimerState()
+
+
 def state_of(ctx: Any) -> TimerState:
     st = ctx.__dict__.get("_timer_queries")
     if st is None:

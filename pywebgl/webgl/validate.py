@@ -265,13 +265,8 @@ def texture_complete(tex: WebGLTexture, npot_ok: bool = False) -> bool:
 
 
 # -- framebuffers -------------------------------------------------------------------------------
-COLOR_RENDERABLE_TEXTURE = {
-    (E.RGBA, E.UNSIGNED_BYTE): "RGBA8",
-    (E.RGB, E.UNSIGNED_BYTE): "RGB8",
-    (E.RGBA, E.UNSIGNED_SHORT_4_4_4_4): "RGBA4",
-    (E.RGBA, E.UNSIGNED_SHORT_5_5_5_1): "RGB5_A1",
-    (E.RGB, E.UNSIGNED_SHORT_5_6_5): "RGB565",
-}
+# the unsized colour-renderable (format, type) pairs: the same in WebGL 1 and 2
+COLOR_RENDERABLE_TEXTURE = formats_webgl2.COLOR_RENDERABLE_TEXTURE
 COLOR_RENDERABLE_RB = {E.RGBA4: "RGBA4", E.RGB565: "RGB565", E.RGB5_A1: "RGB5_A1"}
 # attachment point -> the one renderbuffer format WebGL 1.0 section 6.6 allows there
 DEPTH_STENCIL_POINT_FORMATS = {

@@ -18,8 +18,8 @@ from pywebgl.webgl import timer_queries as T
 from pywebgl.webgl.extensions import Extension, ExtensionObject
 from pywebgl.webgl.timer_queries import WebGLTimerQueryEXT
 
-GPU_DISJOINT_EXT = 0x8FBB
-TIMESTAMP_EXT = 0x8E28
+GPU_DISJOINT_EXT = T.GPU_DISJOINT_EXT
+TIMESTAMP_EXT = T.TIMESTAMP_EXT
 
 
 class EXT_disjoint_timer_query(ExtensionObject):  # noqa: N801 - the extension's WebGL name
@@ -31,19 +31,11 @@ class EXT_disjoint_timer_query(ExtensionObject):  # noqa: N801 - the extension's
     TIMESTAMP_EXT = TIMESTAMP_EXT
     GPU_DISJOINT_EXT = GPU_DISJOINT_EXT
 
-    # getParameter pnames this extension adds (ParameterAPI.getParameter reads them here)
-    _parameters = {
-        TIMESTAMP_EXT: lambda ctx: T.timestamp(),
-        GPU_DISJOINT_EXT: lambda ctx: False,
-    }
+    _parameters = T.PARAMETERS  # getParameter(TIMESTAMP_EXT / GPU_DISJOINT_EXT)
 
     def __init__(self, gl: Any) -> None:
         super().__init__(gl)
-        # a new extension object (first enable, or after a restore): no query is active
-        impl = gl.__dict__.get("_renderer_impl")
-        if isinstance(impl, T.TimingRenderer):
-            gl._renderer_impl = impl.inner
-        gl._timer_queries = T.TimerState()
+        T.start(gl)
 
     # -- objects ------------------------------------------------------------------------------
     def _query_ok(self, gl: Any, query: Any, fn: str) -> bool:

@@ -16,8 +16,8 @@ from pywebgl.webgl.extensions import Extension, ExtensionObject
 NAME = "EXT_disjoint_timer_query_webgl2"
 QUERY_COUNTER_BITS_EXT = 0x8864
 TIME_ELAPSED_EXT = 0x88BF
-TIMESTAMP_EXT = 0x8E28
-GPU_DISJOINT_EXT = 0x8FBB
+TIMESTAMP_EXT = T.TIMESTAMP_EXT
+GPU_DISJOINT_EXT = T.GPU_DISJOINT_EXT
 
 
 class EXT_disjoint_timer_query_webgl2(ExtensionObject):  # noqa: N801 - the extension's WebGL name
@@ -25,17 +25,11 @@ class EXT_disjoint_timer_query_webgl2(ExtensionObject):  # noqa: N801 - the exte
     TIME_ELAPSED_EXT = TIME_ELAPSED_EXT
     TIMESTAMP_EXT = TIMESTAMP_EXT
     GPU_DISJOINT_EXT = GPU_DISJOINT_EXT
-    _parameters = {
-        TIMESTAMP_EXT: lambda ctx: T.timestamp(),
-        GPU_DISJOINT_EXT: lambda ctx: False,
-    }
+    _parameters = T.PARAMETERS  # getParameter(TIMESTAMP_EXT / GPU_DISJOINT_EXT)
 
     def __init__(self, gl: Any) -> None:
         super().__init__(gl)
-        impl = gl.__dict__.get("_renderer_impl")
-        if isinstance(impl, T.TimingRenderer):  # a fresh object: no query is active
-            gl._renderer_impl = impl.inner
-        gl._timer_queries = T.TimerState()
+        T.start(gl)
 
     def queryCounterEXT(self, query: Any, target: int) -> None:  # noqa: N802 - IDL name
         gl = self._live()
