@@ -709,15 +709,25 @@ class Checker:
                                               "legacy compatibility)")
                     if init_t is not None and q == "const":
                         sym.const_value = decl.init.const
-            elif q == "const":
-                self.err(decl.line, decl.name, "variables with qualifier 'const' must be "
-                         "initialized")
-            if not self.declare(decl.name, sym, decl.line):
-                continue
-            if is_global:
-                self.global_decls.append((sym, decl.init if init_t is not None else None))
-                if q in ("attribute", "uniform", "varying"):
-                    self.interface.append(sym)
+            self.declare_declarator(decl, sym, q, init_t is not None,
+                                    q in ("attribute", "uniform", "varying"))
+
+    def declare_declarator(self, decl: ast.Declarator, sym: Symbol, q: str | None,
+                           init_checked: bool, interface: bool) -> bool:
+        """Enter a checked declarator in scope (False: its name was taken): a ``const``
+        needs an initializer (section 4.3.2); a global joins the globals initialised in
+        order (with its initializer when that checked) and, for ``interface`` storage, the
+        shader interface."""
+        if decl.init is None and q == "const":
+            self.err(decl.line, decl.name, "variables with qualifier 'const' must be "
+                     "initialized")
+        if not self.declare(decl.name, sym, decl.line):
+            return False
+        if sym.is_global:
+            self.global_decls.append((sym, decl.init if init_checked else None))
+            if interface:
+                self.interface.append(sym)
+        return True
 
     def global_init_ok(self, e: ast.Expr) -> bool:
         """ANGLE's ValidateGlobalInitializer for WebGL ESSL 1.00: constants, uniforms, globals
@@ -1087,32 +1097,7 @@ class Checker:
         if isinstance(e, ast.Assign):
             return self.assign(e)
         if isinstance(e, ast.Ternary):
-            ct = self.expr(e.cond)
-            at = self.expr(e.then)
-            bt = self.expr(e.other)
-            if ct is not None and ct != BOOL:
-                self.err(e.line, "?:", "boolean expression expected")
-                return None
-            if at is None or bt is None:
-                return None
-            if at != bt:
-                self.err(e.line, "?:", "wrong operand types - no operation '?:' exists that "
-                         f"takes a left-hand operand of type '{at}' and a right operand of "
-                         f"type '{bt}' (or there is no acceptable conversion)")
-                return None
-            if at.is_array:
-                self.err(e.line, "?:", "ternary operator is not allowed for arrays")
-                return None
-            if at.is_struct:
-                # ANGLE (WebGL, ESSL 1.00): structures are not allowed either
-                self.err(e.line, "?:", "ternary operator is not allowed for structures in "
-                         "ESSL 1.0 and webgl")
-                return None
-            if e.cond.const is not None and e.then.const is not None and \
-                    e.other.const is not None:
-                e.type = at  # fold() normalises by the expression's type
-                self.fold(e)
-            return at
+            return self.ternary(e)
         if isinstance(e, ast.Comma):
             self.expr(e.left)
             rt = self.expr(e.right)
@@ -1160,12 +1145,46 @@ class Checker:
             e.const = s.const_value
         return s.type
 
+    def ternary(self, e: ast.Ternary) -> Type | None:
+        """Section 5.7: a boolean condition and two operands of one type."""
+        ct = self.expr(e.cond)
+        at = self.expr(e.then)
+        bt = self.expr(e.other)
+        if ct is not None and ct != BOOL:
+            self.err(e.line, "?:", "boolean expression expected")
+            return None
+        if at is None or bt is None:
+            return None
+        if at != bt:
+            return self.bad_operands("?:", at, bt, e.line)
+        refused = self.ternary_refusal(at)
+        if refused is not None:
+            self.err(e.line, "?:", refused)
+            return None
+        if e.cond.const is not None and e.then.const is not None and \
+                e.other.const is not None:
+            e.type = at  # fold() normalises by the expression's type
+            self.fold(e)
+        return at
+
+    def ternary_refusal(self, t: Type) -> str | None:
+        """Why ``?:`` may not yield operands of type ``t`` (None: it may)."""
+        if t.is_array:
+            return "ternary operator is not allowed for arrays"
+        if t.is_struct:  # ANGLE (WebGL, ESSL 1.00): structures are not allowed either
+            return "ternary operator is not allowed for structures in ESSL 1.0 and webgl"
+        return None
+
+    def bad_operands(self, op: str, a: Type, b: Type, line: int) -> None:
+        self.err(line, op, f"wrong operand types - no operation '{op}' exists that takes a "
+                 f"left-hand operand of type '{a}' and a right operand of type '{b}' (or "
+                 "there is no acceptable conversion)")
+        return None
+
     # operator typing (section 5.9)
     def arith_type(self, op: str, a: Type, b: Type, line: int) -> Type | None:
         def bad() -> None:
-            self.err(line, op, f"wrong operand types - no operation '{op}' exists that takes a "
-                     f"left-hand operand of type '{a}' and a right operand of type '{b}' (or "
-                     "there is no acceptable conversion)")
+            self.bad_operands(op, a, b, line)
 
         if not (a.is_numeric_basic and b.is_numeric_basic) or a.kind == "bool" or \
                 b.kind == "bool" or a.kind != b.kind:
@@ -1200,24 +1219,15 @@ class Checker:
             t = self.arith_type(op, a, b, e.line)
         elif op in RELOPS:
             if a != b or not a.is_scalar or a.kind == "bool":
-                self.err(e.line, op, f"wrong operand types - no operation '{op}' exists that "
-                         f"takes a left-hand operand of type '{a}' and a right operand of "
-                         f"type '{b}' (or there is no acceptable conversion)")
-                return None
+                return self.bad_operands(op, a, b, e.line)
             t = BOOL
         elif op in ("==", "!="):
             if a != b or a.is_array or a.contains_sampler() or a.contains_array():
-                self.err(e.line, op, f"wrong operand types - no operation '{op}' exists that "
-                         f"takes a left-hand operand of type '{a}' and a right operand of "
-                         f"type '{b}' (or there is no acceptable conversion)")
-                return None
+                return self.bad_operands(op, a, b, e.line)
             t = BOOL
         elif op in ("&&", "||", "^^"):
             if a != BOOL or b != BOOL:
-                self.err(e.line, op, f"wrong operand types - no operation '{op}' exists that "
-                         f"takes a left-hand operand of type '{a}' and a right operand of "
-                         f"type '{b}' (or there is no acceptable conversion)")
-                return None
+                return self.bad_operands(op, a, b, e.line)
             t = BOOL
         else:
             self.err(e.line, op, "syntax error")

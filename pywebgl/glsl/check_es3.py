@@ -281,17 +281,10 @@ class CheckerES3(StatementRules, Checker):
                     init_t = None
                 if init_t is not None and q == "const":
                     sym.const_value = decl.init.const
-            elif q == "const":
-                self.err(decl.line, decl.name, "variables with qualifier 'const' must be "
-                         "initialized")
-            if not self.declare(decl.name, sym, decl.line):
-                continue
-            if is_global:
-                self.global_decls.append((sym, decl.init if init_t is not None else None))
-                if storage in INTERFACE:
-                    self.interface.append(sym)
-                if storage == "fragout":
-                    self.frag_outputs.append(sym)
+            if self.declare_declarator(decl, sym, q, init_t is not None,
+                                       storage in INTERFACE) and is_global and \
+                    storage == "fragout":
+                self.frag_outputs.append(sym)
 
     def array_size_es3(self, e: ast.Expr, line: int) -> int | None:
         if isinstance(e, ast.IntLit) and e.value == -1:
@@ -375,8 +368,6 @@ class CheckerES3(StatementRules, Checker):
             return UINT
         if isinstance(e, ast.Length):
             return self.length_method(e)
-        if isinstance(e, ast.Ternary):
-            return self.ternary(e)
         if isinstance(e, ast.Comma):
             self.expr(e.left)
             rt = self.expr(e.right)
@@ -393,26 +384,11 @@ class CheckerES3(StatementRules, Checker):
     def opaque_operand(t: Type) -> bool:
         return t.is_void or t.is_array or (t.struct is not None and t.contains_array())
 
-    def ternary(self, e: ast.Ternary) -> Type | None:
-        ct = self.expr(e.cond)
-        at = self.expr(e.then)
-        bt = self.expr(e.other)
-        if ct is not None and ct != BOOL:
-            self.err(e.line, "?:", "boolean expression expected")
-            return None
-        if at is None or bt is None:
-            return None
-        if at != bt:
-            return self.bad_operands("?:", at, bt, e.line)
-        if self.opaque_operand(at):
-            self.err(e.line, "?:", "ternary operator is not allowed for void, arrays or "
-                     "structs containing arrays (WebGL 2.0 section 5.26)")
-            return None
-        if e.cond.const is not None and e.then.const is not None and \
-                e.other.const is not None:
-            e.type = at
-            self.fold(e)
-        return at
+    def ternary_refusal(self, t: Type) -> str | None:
+        if self.opaque_operand(t):
+            return ("ternary operator is not allowed for void, arrays or structs containing "
+                    "arrays (WebGL 2.0 section 5.26)")
+        return None
 
     def length_method(self, e: ast.Length) -> Type | None:
         t = self.expr(e.base)
@@ -471,12 +447,6 @@ class CheckerES3(StatementRules, Checker):
                 return vec_type("float", b.size)
             return self.bad_operands(op, a, b, line)
         return super().arith_type(op, a, b, line)
-
-    def bad_operands(self, op: str, a: Type, b: Type, line: int) -> None:
-        self.err(line, op, f"wrong operand types - no operation '{op}' exists that takes a "
-                 f"left-hand operand of type '{a}' and a right operand of type '{b}' (or "
-                 "there is no acceptable conversion)")
-        return None
 
     def integer_op_type(self, op: str, a: Type, b: Type, line: int) -> Type | None:
         """Section 5.9: %, &, |, ^ on int/uint scalars and vectors of one signedness (a scalar
