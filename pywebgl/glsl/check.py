@@ -990,8 +990,6 @@ class Checker:
         self.push()
         self.loop_depth += 1
         try:
-            plan = None
-            ok = True
             if s.init is not None:
                 self.stmt(s.init)
             if s.cond_decl is not None:
@@ -1000,53 +998,9 @@ class Checker:
                 self.condition(s.cond, "for")
             if s.step is not None:
                 self.expr(s.step)
-            # Appendix A section 4: the for statement's structure
-            idx = None
-            if not (isinstance(s.init, ast.VarDecl) and len(s.init.declarators) == 1
-                    and s.init.qualifier is None and s.init.declarators[0].sym is not None
-                    and s.init.declarators[0].init is not None
-                    and s.init.declarators[0].sym.type in (INT, FLOAT)):
-                self.err(s.line, "for", "Invalid init declaration in for loop (Appendix A: "
-                         "'int|float i = constant-expression')")
-                ok = False
-            else:
-                d = s.init.declarators[0]
-                idx = d.sym
-                if d.init.const is None:
-                    self.err(d.line, d.name, "Loop index must be initialized with a constant "
-                             "expression")
-                    ok = False
-            if ok:
-                c = s.cond
-                if not (isinstance(c, ast.Binary) and c.op in RELOPS + ("==", "!=")
-                        and isinstance(c.left, ast.Ident) and c.left.sym is idx
-                        and c.right.const is not None and c.right.type == idx.type):
-                    self.err(s.line, "for", "Invalid condition in for loop (Appendix A: "
-                             "'loop-index relop constant-expression')")
-                    ok = False
-            step_v = None
-            if ok:
-                e = s.step
-                one = 1 if idx.type == INT else 1.0
-                if isinstance(e, (ast.Postfix, ast.Unary)) and e.op in ("++", "--") and \
-                        isinstance(e.operand, ast.Ident) and e.operand.sym is idx:
-                    step_v = one if e.op == "++" else -one
-                elif isinstance(e, ast.Assign) and e.op in ("+=", "-=") and \
-                        isinstance(e.target, ast.Ident) and e.target.sym is idx and \
-                        e.value.const is not None and e.value.type == idx.type:
-                    v = e.value.const.reshape(-1)[0].item()
-                    step_v = v if e.op == "+=" else -v
-                else:
-                    self.err(s.line, "for", "Invalid expression in for loop (Appendix A: "
-                             "'i++', 'i--', 'i += constant', 'i -= constant')")
-                    ok = False
-            if ok:
-                idx.loop_index = True
-                start = s.init.declarators[0].init.const.reshape(-1)[0].item()
-                limit = s.cond.right.const.reshape(-1)[0].item()
-                plan = LoopPlan(idx, start, s.cond.op, limit, step_v)
-                self.loop_indices.append(idx)
-            s.plan = plan
+            plan = s.plan = self.loop_plan(s)
+            if plan is not None:
+                self.loop_indices.append(plan.index)
             try:
                 # grammar (section 9): the body is statement_no_new_scope, so a braced body
                 # shares the for-init scope and cannot redeclare the loop index (6.3)
@@ -1061,6 +1015,58 @@ class Checker:
         finally:
             self.loop_depth -= 1
             self.pop()
+
+    def loop_plan(self, s: ast.For) -> LoopPlan | None:
+        """Appendix A section 4: the only for loops ES 1.00 allows (errors for others);
+        the plan marks the loop index, which the body may not assign."""
+        plan = None
+        ok = True
+        # Appendix A section 4: the for statement's structure
+        idx = None
+        if not (isinstance(s.init, ast.VarDecl) and len(s.init.declarators) == 1
+                and s.init.qualifier is None and s.init.declarators[0].sym is not None
+                and s.init.declarators[0].init is not None
+                and s.init.declarators[0].sym.type in (INT, FLOAT)):
+            self.err(s.line, "for", "Invalid init declaration in for loop (Appendix A: "
+                     "'int|float i = constant-expression')")
+            ok = False
+        else:
+            d = s.init.declarators[0]
+            idx = d.sym
+            if d.init.const is None:
+                self.err(d.line, d.name, "Loop index must be initialized with a constant "
+                         "expression")
+                ok = False
+        if ok:
+            c = s.cond
+            if not (isinstance(c, ast.Binary) and c.op in RELOPS + ("==", "!=")
+                    and isinstance(c.left, ast.Ident) and c.left.sym is idx
+                    and c.right.const is not None and c.right.type == idx.type):
+                self.err(s.line, "for", "Invalid condition in for loop (Appendix A: "
+                         "'loop-index relop constant-expression')")
+                ok = False
+        step_v = None
+        if ok:
+            e = s.step
+            one = 1 if idx.type == INT else 1.0
+            if isinstance(e, (ast.Postfix, ast.Unary)) and e.op in ("++", "--") and \
+                    isinstance(e.operand, ast.Ident) and e.operand.sym is idx:
+                step_v = one if e.op == "++" else -one
+            elif isinstance(e, ast.Assign) and e.op in ("+=", "-=") and \
+                    isinstance(e.target, ast.Ident) and e.target.sym is idx and \
+                    e.value.const is not None and e.value.type == idx.type:
+                v = e.value.const.reshape(-1)[0].item()
+                step_v = v if e.op == "+=" else -v
+            else:
+                self.err(s.line, "for", "Invalid expression in for loop (Appendix A: "
+                         "'i++', 'i--', 'i += constant', 'i -= constant')")
+                ok = False
+        if ok:
+            idx.loop_index = True
+            start = s.init.declarators[0].init.const.reshape(-1)[0].item()
+            limit = s.cond.right.const.reshape(-1)[0].item()
+            plan = LoopPlan(idx, start, s.cond.op, limit, step_v)
+        return plan
 
     # -- expressions -------------------------------------------------------------------------
     def expr(self, e: ast.Expr) -> Type | None:

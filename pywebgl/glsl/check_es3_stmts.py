@@ -49,28 +49,10 @@ class StatementRules:
         else:
             super()._stmt(s)  # type: ignore[misc]
 
-    def for_stmt(self: Any, s: ast.For) -> None:
-        """Section 6.3: init; condition (an expression or a declaration); step; body."""
-        self.push()
-        self.loop_depth += 1
-        try:
-            if s.init is not None:
-                self.stmt(s.init)
-            if s.cond_decl is not None:
-                self.var_decl(s.cond_decl, False)
-            elif s.cond is not None:
-                self.condition(s.cond, "for")
-            if s.step is not None:
-                self.expr(s.step)
-            s.plan = None
-            if isinstance(s.body, ast.Block):
-                for x in s.body.stmts:
-                    self.stmt(x)
-            else:
-                self.sub(s.body)
-        finally:
-            self.loop_depth -= 1
-            self.pop()
+    def loop_plan(self: Any, s: ast.For) -> None:
+        """Section 6.3: any init; condition (an expression or a declaration); step; body
+        (Appendix A's loop restrictions are 1.00 only)."""
+        return None
 
     def jump(self: Any, s: ast.Jump) -> None:
         if s.kind == "break" and self.switch_depth > 0:

@@ -317,13 +317,7 @@ class ExprES3:
                     self.emit(f"{tmp} = {v}")
                     v = tmp
                 args.append(v)
-        r = self.t("_r")
-        self.emit(f"{r} = {f.uid}({', '.join(args)})")
-        if not lvs:
-            return r
-        for j, (root, steps) in enumerate(lvs):
-            self.store(root, steps, f"{r}[{j + 1}]")
-        return f"{r}[0]"
+        return self.emit_user_call(f.uid, args, lvs)
 
     def modf_call(self: Any, e: ast.Call) -> str:
         """modf(x, out i): the fraction is returned, the whole part stored into ``i``."""

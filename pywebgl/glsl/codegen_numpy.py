@@ -926,11 +926,16 @@ class Emitter:
                 outs.append(a)
             else:
                 args.append(self.ex(a))
-        r = self.t("_r")
         # hoist the lvalue roots of out arguments before the call (evaluation order 6.1)
-        lvs = [self.lvalue(a) for a in outs]
-        self.emit(f"{r} = {f.uid}({', '.join(args)})")
-        if not outs:
+        return self.emit_user_call(f.uid, args, [self.lvalue(a) for a in outs])
+
+    def emit_user_call(self, uid: str, args: list[str],
+                       lvs: list[tuple[str, list[tuple[str, Any]]]]) -> str:
+        """Call a generated function; with out/inout arguments it returns (value, *outs),
+        stored back into their l-values ``lvs`` in order (section 6.1.1: copy out)."""
+        r = self.t("_r")
+        self.emit(f"{r} = {uid}({', '.join(args)})")
+        if not lvs:
             return r
         for j, (root, steps) in enumerate(lvs):
             self.store(root, steps, f"{r}[{j + 1}]")

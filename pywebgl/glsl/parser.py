@@ -14,6 +14,8 @@ keeps a scoped table of struct names, shadowed by variable and function names (s
 
 from __future__ import annotations
 
+from typing import Any
+
 from pywebgl.limits import MAX_NESTING_DEPTH
 
 from . import ast
@@ -207,11 +209,20 @@ class Parser:
             raise self.error(self.tok, "qualifier not allowed here" if global_scope else
                              "syntax error")
         spec = self.parse_type_spec()
+        return self.parse_declaration_body(start, qualifier, spec, invariant,
+                                           qualifier is not None or invariant, global_scope)
+
+    def parse_declaration_body(self, start: Token, qualifier: str | None, spec: ast.TypeSpec,
+                               invariant: bool, qualified: bool, global_scope: bool,
+                               **kw: Any) -> ast.Stmt:
+        """What follows a declaration's type: ``;`` (a struct or an empty declaration), a
+        function definition or prototype, or declarators up to ``;``.  ``qualified``: any
+        qualifier was written; ``kw``: the ES 3.00 VarDecl fields."""
         if self.is_op(";"):
             self.advance()
-            if spec.struct is not None and qualifier is None and not invariant:
+            if spec.struct is not None and not qualified:
                 return ast.StructDecl(start.line, spec)
-            return ast.VarDecl(start.line, qualifier, spec, [], invariant)
+            return ast.VarDecl(start.line, qualifier, spec, [], invariant, **kw)
         decls: list[ast.Declarator] = []
         # An empty single_declaration may head an init_declarator_list: "float, a = 0.0;" and
         # "struct S { ... }, s;" (GLSL ES 1.00 grammar, section 9: init_declarator_list).
@@ -221,7 +232,7 @@ class Parser:
                 if not global_scope:
                     raise self.error(self.tok, "function definitions are only allowed at "
                                      "global scope")
-                if qualifier is not None or invariant:
+                if qualified:
                     raise self.error(name_tok, "qualifier not allowed on a function return "
                                      "type" if qualifier != "const" else "syntax error")
                 return self.parse_function(spec, name_tok)
@@ -230,7 +241,7 @@ class Parser:
             self.advance()
             decls.append(self.parse_declarator_rest(self.expect_ident()))
         self.expect_op(";")
-        return ast.VarDecl(start.line, qualifier, spec, decls, invariant)
+        return ast.VarDecl(start.line, qualifier, spec, decls, invariant, **kw)
 
     def parse_declarator_rest(self, name_tok: Token) -> ast.Declarator:
         d = ast.Declarator(name_tok.text, name_tok.line)

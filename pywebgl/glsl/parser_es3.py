@@ -107,28 +107,8 @@ class ParserES3(Parser):
         kw = dict(layout=layout, interpolation=interp, centroid="centroid" in words,
                   qualifier_words=tuple(words))
         invariant = "invariant" in words
-        if self.is_op(";"):
-            self.advance()
-            if spec.struct is not None and qualifier is None and not words:
-                return ast.StructDecl(start.line, spec)
-            return ast.VarDecl(start.line, qualifier, spec, [], invariant, **kw)
-        decls: list[ast.Declarator] = []
-        if not self.is_op(","):
-            name_tok = self.expect_ident()
-            if self.is_op("("):
-                if not global_scope:
-                    raise self.error(self.tok, "function definitions are only allowed at "
-                                     "global scope")
-                if words:
-                    raise self.error(name_tok, "qualifier not allowed on a function return "
-                                     "type" if qualifier != "const" else "syntax error")
-                return self.parse_function(spec, name_tok)
-            decls.append(self.parse_declarator_rest(name_tok))
-        while self.is_op(","):
-            self.advance()
-            decls.append(self.parse_declarator_rest(self.expect_ident()))
-        self.expect_op(";")
-        return ast.VarDecl(start.line, qualifier, spec, decls, invariant, **kw)
+        return self.parse_declaration_body(start, qualifier, spec, invariant, bool(words),
+                                           global_scope, **kw)
 
     def parse_array_type_size(self) -> ast.Expr | None:
         """``float[3]`` and (constructors, initialized declarations) ``float[]``: an unsized
