@@ -230,22 +230,10 @@ def load() -> dict[str, dict]:
 
 
 def main(argv: list[str]) -> int:
-    from tests.differential.harness import Browser
+    from tests.differential.record import pixel_row, record_oracle
 
-    entries = {}
-    with Browser() as browser:
-        browser.page.add_script_tag(content=EXTENSION_SHIM_JS)
-        for name, scene in SCENES.items():
-            ours, program = run_pywebgl(scene)
-            theirs = browser.run(program, ours.outputs)
-            verdict = C.compare(ours.outputs, theirs.outputs, scene.tol, 0.0)
-            print(f"{name:24s} {'ok' if verdict.ok else 'DIFF'} differing={verdict.differing} "
-                  f"max={verdict.max_delta} {verdict.text[:300]} {theirs.messages or ''}")
-            entries[name] = {"digest": C.program_digest(program), "messages": theirs.messages,
-                             "outputs": theirs.outputs}
-    if "--check" not in argv:
-        C.save_oracle(entries, DATA)
-    return 0
+    return record_oracle(SCENES, argv, DATA, run_pywebgl, pixel_row(24, text=300),
+                         script=EXTENSION_SHIM_JS)
 
 
 if __name__ == "__main__":

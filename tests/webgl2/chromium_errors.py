@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from tests.differential import compare as C
+from tests.differential.harness import Run
 
 from .chromium_scenes import Scene, run_pywebgl
 
@@ -317,24 +318,19 @@ def load() -> dict[str, dict]:
     return C.load_oracle(DATA)
 
 
-def main(argv: list[str]) -> int:
-    from tests.differential.harness import Browser
+def error_row(name: str, scene: Scene, ours: Run, theirs: Run) -> str:
+    """The scenes' getError answers that differ, as (output index, ours, Chromium's)."""
+    errs = [(i, int(a[0]), int(b[0])) for i, (a, b) in
+            enumerate(zip(ours.outputs, theirs.outputs, strict=False))
+            if a.ndim == 1 and a[0] != b[0]]
+    return f"{name:22s} {'ok' if not errs else 'DIFF'} (index, ours, chromium): {errs} " \
+        f"{theirs.messages or ''}"
 
-    entries = {}
-    with Browser() as browser:
-        for name, scene in SCENES.items():
-            ours, program = run_pywebgl(scene)
-            theirs = browser.run(program, ours.outputs)
-            errs = [(i, int(a[0]), int(b[0])) for i, (a, b) in
-                    enumerate(zip(ours.outputs, theirs.outputs, strict=False))
-                    if a.ndim == 1 and a[0] != b[0]]
-            print(f"{name:22s} {'ok' if not errs else 'DIFF'} (index, ours, chromium): {errs} "
-                  f"{theirs.messages or ''}")
-            entries[name] = {"digest": C.program_digest(program), "messages": theirs.messages,
-                             "outputs": theirs.outputs}
-    if "--check" not in argv:
-        C.save_oracle(entries, DATA)
-    return 0
+
+def main(argv: list[str]) -> int:
+    from tests.differential.record import record_oracle
+
+    return record_oracle(SCENES, argv, DATA, run_pywebgl, error_row)
 
 
 if __name__ == "__main__":

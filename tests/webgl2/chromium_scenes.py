@@ -654,21 +654,9 @@ def load() -> dict[str, dict]:
 
 
 def main(argv: list[str]) -> int:
-    from tests.differential.harness import Browser
+    from tests.differential.record import pixel_row, record_oracle
 
-    entries = {}
-    with Browser() as browser:
-        for name, scene in SCENES.items():
-            ours, program = run_pywebgl(scene)
-            theirs = browser.run(program, ours.outputs)
-            verdict = C.compare(ours.outputs, theirs.outputs, scene.tol, 0.0)
-            print(f"{name:30s} {'ok' if verdict.ok else 'DIFF'} differing={verdict.differing} "
-                  f"max={verdict.max_delta} {verdict.text[:400]} {theirs.messages or ''}")
-            entries[name] = {"digest": C.program_digest(program), "messages": theirs.messages,
-                             "outputs": theirs.outputs}
-    if "--check" not in argv:
-        C.save_oracle(entries, DATA)
-    return 0
+    return record_oracle(SCENES, argv, DATA, run_pywebgl, pixel_row(30))
 
 
 if __name__ == "__main__":
