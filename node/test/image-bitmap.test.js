@@ -7,28 +7,16 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const path = require('node:path');
-const { runPage } = require('../lib/conformance/page.js');
 const { bridgePackage } = require('../lib/conformance/webgl.js');
 const { encodePNG } = require('../lib/page/png.js');
 const { Page } = require('../lib/page/page.js');
-const { RecordingAdapter, writePage } = require('./page-helpers');
+const { RecordingAdapter, rejection, sharedConformanceWindow, writePage } = require('./page-helpers');
 
 const SUITE = path.join(__dirname, 'fixtures', 'conformance');
 const NEEDS_BRIDGE = { skip: bridgePackage() ? false : 'needs the pywebgl Node package (node/index.js)' };
 
-// One conformance window for the file's tests (each page run adds a process listener); the
-// tests leave nothing in it that another test reads.
-let shared = null;
-function openWindow() {
-  if (!shared) shared = runPage(SUITE, 'pages/image-bitmap-window.html', () => {});
-  return { window: shared.window, close: () => {} };
-}
-test.after(() => {
-  if (shared) {
-    shared.finish();
-    shared.window.close();
-  }
-});
+// One conformance window for the file's tests (page-helpers.js).
+const openWindow = sharedConformanceWindow(SUITE, 'pages/image-bitmap-window.html');
 
 // A 2x2 ImageData of the window: red opaque, red transparent / green opaque, green half.
 function imageData(window) {
@@ -49,15 +37,6 @@ function drawn(window, bitmap) {
 
 // What a bitmap holds, as given to texImage2D.
 const held = (bitmap) => Array.from(bitmap[Symbol.for('pywebgl.pixels')]().data);
-
-async function rejection(promise) {
-  try {
-    await promise;
-  } catch (error) {
-    return error;
-  }
-  assert.fail('the promise resolved');
-}
 
 test('ImageData: premultiplyAlpha none keeps the bytes, premultiply and default multiply by alpha, flipY flips', async () => {
   const { window, close } = openWindow();

@@ -5,9 +5,9 @@
 const test = require('node:test');
 const assert = require('node:assert/strict');
 const path = require('node:path');
-const { runPage } = require('../lib/conformance/page.js');
 const { bridgePackage } = require('../lib/conformance/webgl.js');
 const { encodePNG } = require('../lib/page/png.js');
+const { rejection, sharedConformanceWindow } = require('./page-helpers');
 
 const SUITE = path.join(__dirname, 'fixtures', 'conformance');
 const NEEDS_BRIDGE = { skip: bridgePackage() ? false : 'needs the pywebgl Node package (node/index.js)' };
@@ -15,28 +15,8 @@ const PIXELS = Symbol.for('pywebgl.pixels');
 // 2x1: opaque red, half-transparent green
 const PNG = encodePNG(2, 1, new Uint8Array([255, 0, 0, 255, 0, 255, 0, 128]));
 
-// One conformance window for the file's tests (each page run adds a process listener); the
-// tests leave nothing in it that another test reads.
-let shared = null;
-function openWindow() {
-  if (!shared) shared = runPage(SUITE, 'pages/image-bitmap-window.html', () => {});
-  return { window: shared.window, close: () => {} };
-}
-test.after(() => {
-  if (shared) {
-    shared.finish();
-    shared.window.close();
-  }
-});
-
-async function rejection(promise) {
-  try {
-    await promise;
-  } catch (error) {
-    return error;
-  }
-  assert.fail('the promise resolved');
-}
+// One conformance window for the file's tests (page-helpers.js).
+const openWindow = sharedConformanceWindow(SUITE, 'pages/image-bitmap-window.html');
 
 test('a Response body streams the file once; reading it uses the body up', async () => {
   const { window, close } = openWindow();

@@ -6,6 +6,9 @@ const fs = require('node:fs');
 const os = require('node:os');
 const path = require('node:path');
 const { spawnSync } = require('node:child_process');
+const assert = require('node:assert/strict');
+const test = require('node:test');
+const { runPage } = require('../lib/conformance/page.js');
 const { GLAdapter, REPO_ROOT } = require('../lib/page/gl-adapter');
 
 function writePage(html, files = {}) {
@@ -71,4 +74,31 @@ with av.open(sys.argv[1], 'w') as c:
   return result.status === 0 ? file : null;
 }
 
-module.exports = { RecordingAdapter, makeTestVideo, sharedDir, writePage };
+// openWindow() for a test file: one conformance window (PAGE of SUITE) shared by its tests,
+// since each page run adds a process listener; it is finished and closed after them, so the
+// tests must leave nothing in it that another test reads.
+function sharedConformanceWindow(suite, page) {
+  let shared = null;
+  test.after(() => {
+    if (shared) {
+      shared.finish();
+      shared.window.close();
+    }
+  });
+  return () => {
+    if (!shared) shared = runPage(suite, page, () => {});
+    return { window: shared.window, close: () => {} };
+  };
+}
+
+// The error a promise rejects with; the test fails when it resolves.
+async function rejection(promise) {
+  try {
+    await promise;
+  } catch (error) {
+    return error;
+  }
+  return assert.fail('the promise resolved');
+}
+
+module.exports = { RecordingAdapter, makeTestVideo, rejection, sharedConformanceWindow, sharedDir, writePage };
