@@ -333,21 +333,14 @@ def load_oracle() -> dict[str, dict]:
     return C.load_oracle(ORACLE)
 
 
-def record(names: list[str]) -> int:
-    from tests.differential.harness import Browser, run_pywebgl
+def record(argv: list[str]) -> int:
+    """Record the scenes named in ``argv`` (all by default; ``--check``: compare only)."""
+    from tests.differential.harness import run_pywebgl
+    from tests.differential.record import pixel_row, record_oracle
 
-    entries = load_oracle()
-    with Browser() as browser:
-        for name in names or list(SCENES):
-            spec = SCENES[name]
-            ours, prog = run_pywebgl(spec.fn, spec.w, spec.h, ATTRS)
-            theirs = browser.run(prog, ours.outputs)
-            entries[name] = {"digest": C.program_digest(prog), "messages": theirs.messages,
-                             "outputs": theirs.outputs}  # fmt: skip
-            verdict = C.compare(ours.outputs, theirs.outputs, spec.tol, 0.0)
-            print(f"{name:42s} {'ok' if verdict.ok else 'DIFFERS'}  {verdict.text[:120]}")
-    C.save_oracle(entries, ORACLE)
-    return 0
+    return record_oracle(SCENES, argv, ORACLE,
+                         lambda spec: run_pywebgl(spec.fn, spec.w, spec.h, ATTRS),
+                         pixel_row(42, text=120))
 
 
 if __name__ == "__main__":
