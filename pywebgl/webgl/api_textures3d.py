@@ -42,6 +42,17 @@ class Texture3DAPI:
         tex = self._texture_for_target(target, fn, _LAYERED)
         return None if tex is None else (V.to_int(target, "target"), tex)
 
+    def _layered_level(self: Any, target: Any, level: int, fn: str) -> TextureLevel | None:
+        """The defined level a sub-image call writes into, else None after the GL error."""
+        found = self._layered_target(target, fn)
+        if found is None:
+            return None
+        t, tex = found
+        lv = tex._level(t, level)
+        if lv is None:
+            self._error(E.INVALID_OPERATION, f"{fn}: level not defined")
+        return lv
+
     def _check_volume(self: Any, t: int, level: int, w: int, h: int, d: int, fn: str) -> bool:
         size, layers = _max_size(t)
         if level < 0 or level > V.max_level(size):
@@ -128,13 +139,8 @@ class Texture3DAPI:
         lvl, f, ty = V.to_int(level), V.to_int(format), V.to_int(type)
         x, y, z = V.to_int(xoffset), V.to_int(yoffset), V.to_int(zoffset)
         w, h, d = V.to_int(width), V.to_int(height), V.to_int(depth)
-        found = self._layered_target(target, fn)
-        if found is None:
-            return
-        t, tex = found
-        lv = tex._level(t, lvl)
+        lv = self._layered_level(target, lvl, fn)
         if lv is None:
-            self._error(E.INVALID_OPERATION, f"{fn}: level not defined")
             return
         if not self._check_types(fn, lv.internal_format, f, ty):
             return
@@ -205,13 +211,8 @@ class Texture3DAPI:
         fn = "copyTexSubImage3D"
         lvl, xo, yo, z = (V.to_int(v) for v in (level, xoffset, yoffset, zoffset))
         xi, yi, w, h = (V.to_int(v) for v in (x, y, width, height))
-        found = self._layered_target(target, fn)
-        if found is None:
-            return
-        t, tex = found
-        lv = tex._level(t, lvl)
+        lv = self._layered_level(target, lvl, fn)
         if lv is None:
-            self._error(E.INVALID_OPERATION, f"{fn}: level not defined")
             return
         if min(xo, yo, z, w, h) < 0 or xo + w > lv.width or yo + h > lv.height or (
             z >= lv.depth
