@@ -1,4 +1,5 @@
-"""Building a WebGL program from a vertex and a fragment shader, the way the tests need it.
+"""Building a WebGL program from a vertex and a fragment shader, the way the tests need it,
+and the viewport-covering quad most of their draws use.
 
 One call order for every caller: createProgram, then per shader create / source / compile /
 attach, then bindAttribLocation, linkProgram, useProgram.  Scenes replayed in Chromium keep
@@ -9,6 +10,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from typing import Any
+
+import numpy as np
 
 Attributes = Mapping[str, int] | Sequence[str] | None
 
@@ -42,3 +45,15 @@ def build_program(gl: Any, vs: str, fs: str, *, attributes: Attributes = None,
     if use:
         gl.useProgram(prog)
     return prog
+
+
+def bind_quad(gl: Any, location: int = 0) -> Any:
+    """A new ARRAY_BUFFER holding the clip-space square (-1,-1)..(1,1) as a 4-vertex
+    TRIANGLE_STRIP, read by the vec2 attribute at ``location``; the buffer."""
+    buf = gl.createBuffer()
+    gl.bindBuffer(gl.ARRAY_BUFFER, buf)
+    gl.bufferData(gl.ARRAY_BUFFER, np.array([-1, -1, 1, -1, -1, 1, 1, 1], np.float32),
+                  gl.STATIC_DRAW)
+    gl.enableVertexAttribArray(location)
+    gl.vertexAttribPointer(location, 2, gl.FLOAT, False, 0, 0)
+    return buf

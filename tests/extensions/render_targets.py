@@ -8,7 +8,7 @@ import numpy as np
 
 from pywebgl import Canvas
 from pywebgl.pipeline.software_renderer import SoftwareRenderer
-from tests.gl_programs import build_program
+from tests.gl_programs import bind_quad, build_program
 
 QUAD_VS = """attribute vec4 p;
 uniform float z;
@@ -37,12 +37,7 @@ def compiles(gl, fs: str) -> tuple[bool, str]:
 
 def quad(gl, z: float = 0.0, prog=None) -> None:
     """Draw a quad covering the viewport at clip-space depth ``z``."""
-    buf = gl.createBuffer()
-    gl.bindBuffer(gl.ARRAY_BUFFER, buf)
-    gl.bufferData(gl.ARRAY_BUFFER, np.array([-1, -1, 1, -1, -1, 1, 1, 1], np.float32),
-                  gl.STATIC_DRAW)
-    gl.enableVertexAttribArray(0)
-    gl.vertexAttribPointer(0, 2, gl.FLOAT, False, 0, 0)
+    bind_quad(gl)
     pr = prog or gl.getParameter(gl.CURRENT_PROGRAM)
     gl.uniform1f(gl.getUniformLocation(pr, "z"), z)
     gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)

@@ -9,7 +9,7 @@ import pytest
 
 from pywebgl import Canvas
 from pywebgl.webgl.compressed import bptc
-from tests.gl_programs import build_program
+from tests.gl_programs import bind_quad, build_program
 
 BC7_WEIGHTS4 = [0, 4, 9, 13, 17, 21, 26, 30, 34, 38, 43, 47, 51, 55, 60, 64]
 BC7_WEIGHTS2 = [0, 21, 43, 64]
@@ -299,11 +299,7 @@ FS = ("precision mediump float; uniform sampler2D t; varying vec2 uv; "
 def draw_texture(gl) -> np.ndarray:
     """Draw the bound TEXTURE_2D over the 4x4 canvas with NEAREST filtering; its pixels."""
     build_program(gl, VS, FS)
-    gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer())
-    gl.bufferData(gl.ARRAY_BUFFER, np.array([-1, -1, 1, -1, -1, 1, 1, 1], np.float32),
-                  gl.STATIC_DRAW)  # fmt: skip
-    gl.enableVertexAttribArray(0)
-    gl.vertexAttribPointer(0, 2, gl.FLOAT, False, 0, 0)
+    bind_quad(gl)
     for name in (gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER):
         gl.texParameteri(gl.TEXTURE_2D, name, gl.NEAREST)
     gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)

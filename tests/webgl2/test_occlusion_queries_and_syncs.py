@@ -4,12 +4,11 @@ like fence syncs, become available only at the next task boundary (WebGL 2.0 sec
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from pywebgl import Canvas
 from pywebgl.webgl.timer_queries import task_boundary
-from tests.gl_programs import build_program
+from tests.gl_programs import bind_quad, build_program
 
 VS = "attribute vec2 p; uniform float z; void main() { gl_Position = vec4(p, z, 1.0); }"
 FS = """precision mediump float; uniform float cut;
@@ -21,12 +20,7 @@ void main() { if (gl_FragCoord.x < cut) discard; gl_FragColor = vec4(0.0, 1.0, 0
 def scene():
     gl = Canvas(16, 16).getContext("webgl2", {"antialias": False, "stencil": True})
     prog = build_program(gl, VS, FS, attributes=["p"])
-    buf = gl.createBuffer()
-    gl.bindBuffer(gl.ARRAY_BUFFER, buf)
-    gl.bufferData(gl.ARRAY_BUFFER, np.array([-1, -1, 1, -1, -1, 1, 1, 1], np.float32),
-                  gl.STATIC_DRAW)
-    gl.enableVertexAttribArray(0)
-    gl.vertexAttribPointer(0, 2, gl.FLOAT, False, 0, 0)
+    bind_quad(gl)
     return gl, prog
 
 

@@ -9,7 +9,7 @@ import pytest
 
 from pywebgl import Canvas
 from pywebgl.webgl import texture_formats_webgl2 as T2
-from tests.gl_programs import build_program
+from tests.gl_programs import bind_quad, build_program
 
 VS = "attribute vec2 p; varying vec2 uv; void main() { uv = p * 0.5 + 0.5; gl_Position = vec4(p, 0.0, 1.0); }"
 FS = "precision mediump float; varying vec2 uv; uniform sampler2D s; void main() { gl_FragColor = texture2D(s, uv); }"
@@ -22,12 +22,7 @@ def gl():
 
 def _draw(gl, tex) -> np.ndarray:
     build_program(gl, VS, FS, attributes=["p"])
-    buf = gl.createBuffer()
-    gl.bindBuffer(gl.ARRAY_BUFFER, buf)
-    gl.bufferData(gl.ARRAY_BUFFER, np.array([-1, -1, 1, -1, -1, 1, 1, 1], np.float32),
-                  gl.STATIC_DRAW)
-    gl.enableVertexAttribArray(0)
-    gl.vertexAttribPointer(0, 2, gl.FLOAT, False, 0, 0)
+    bind_quad(gl)
     gl.bindTexture(gl.TEXTURE_2D, tex)
     gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
     assert gl.getError() == gl.NO_ERROR
