@@ -121,13 +121,23 @@ def assert_matches_oracle(name: str, spec: Spec, entry: dict | None, rerecord: s
 
     assert entry is not None, f"no oracle for {name}: run {rerecord} {name}"
     ours, program = run_pywebgl(spec.fn, spec.w, spec.h, spec.attrs, spec.composite)
+    assert_run_matches_oracle(name, ours.outputs, program, entry, rerecord,
+                              spec.tol, spec.frac, spec.note)
+
+
+def assert_run_matches_oracle(name: str, outputs: list[np.ndarray], program: dict,
+                              entry: dict | None, rerecord: str, tol: int, frac: float,
+                              note: str) -> None:
+    """pywebgl's ``outputs`` of the recorded ``program`` against the oracle ``entry``: within
+    ``tol`` per channel on all but ``frac`` of the pixels (``compare``)."""
+    assert entry is not None, f"no oracle for {name}: run {rerecord} {name}"
     # the recorded call stream must be the one the oracle was made from (guards stale data)
     assert program_digest(program) == entry["digest"], (
         f"scene {name} changed since its oracle was recorded: {rerecord} {name}"
     )
     assert not entry["messages"], f"the browser reported: {entry['messages']}"
-    verdict = compare(ours.outputs, entry["outputs"], spec.tol, spec.frac)
-    assert verdict.ok, f"{name} ({spec.note}): {verdict.text}"
+    verdict = compare(outputs, entry["outputs"], tol, frac)
+    assert verdict.ok, f"{name} ({note}): {verdict.text}"
 
 
 def load_pixels(path: Path) -> dict[int, np.ndarray]:

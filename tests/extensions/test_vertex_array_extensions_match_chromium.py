@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.differential.compare import compare, program_digest
+from tests.differential.compare import assert_run_matches_oracle
 from tests.differential.harness import Browser, skip_unless_live_browser
 
 from .chromium_vertex_arrays import EXTENSION_SHIM_JS, SCENES, load, run_pywebgl
@@ -22,13 +22,9 @@ ORACLE = load()
 @pytest.mark.parametrize("name", list(SCENES))
 def test_scene_matches_chromium(name, compiled):
     scene = SCENES[name]
-    entry = ORACLE.get(name)
-    assert entry is not None, "no oracle: python3 -m tests.extensions.chromium_vertex_arrays"
     ours, program = run_pywebgl(scene, compiled)
-    assert program_digest(program) == entry["digest"], "scene changed since it was recorded"
-    assert not entry["messages"], entry["messages"]
-    verdict = compare(ours.outputs, entry["outputs"], scene.tol, 0.0)
-    assert verdict.ok, f"{name} ({scene.note}): {verdict.text}"
+    assert_run_matches_oracle(name, ours.outputs, program, ORACLE.get(name),
+                              "python3 -m tests.extensions.chromium_vertex_arrays", scene.tol, 0.0, scene.note)
 
 
 def test_oracle_holds_drawn_frames():
