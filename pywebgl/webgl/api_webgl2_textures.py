@@ -60,6 +60,28 @@ def is_offset(data: Any) -> bool:
     return isinstance(data, (int, float, np.integer, np.floating)) and not isinstance(data, bool)
 
 
+def _image_args(fn: str, args: tuple[Any, ...], n: int,
+                counts: str) -> tuple[list[Any], Any, Any, Any, np.ndarray | None, Any]:
+    """The WebGL 2 texImage2D / texSubImage2D overloads (WebGL 2.0 section 3.7.6) after the
+    offsets: (format, type, TexImageSource), or ``n`` size arguments, format, type, pixels
+    (an ArrayBufferView, a PIXEL_UNPACK_BUFFER offset, null, or a TexImageSource) and an
+    optional srcOffset.  Returns (sizes, format, type, pixels, RGBA source, srcOffset); the
+    source form's sizes are the source's width and height (and a 0 border)."""
+    if len(args) == 3:
+        fmt, ty, src = args
+        if src is None:
+            raise TypeError(f"{fn}: source must not be None")
+        source = source_to_rgba(src)
+        return [source.shape[1], source.shape[0], 0][:n], fmt, ty, None, source, 0
+    if len(args) not in (n + 3, n + 4):
+        raise TypeError(f"{fn} takes {counts} arguments")
+    fmt, ty, data = args[n:n + 3]
+    src_offset = args[n + 3] if len(args) == n + 4 else 0
+    if data is None or is_view(data) or is_offset(data):
+        return list(args[:n]), fmt, ty, data, None, src_offset
+    return list(args[:n]), fmt, ty, None, source_to_rgba(data), src_offset
+
+
 class Webgl2TextureAPI:
     # -- binding --------------------------------------------------------------------------
     def _bound_texture(self: Any, target: int) -> WebGLTexture | None:
@@ -251,21 +273,8 @@ class Webgl2TextureAPI:
     def texImage2D(self: Any, target: int, level: int, internalformat: int,
                    *args: Any) -> None:
         fn = "texImage2D"
-        source, src_offset, border = None, 0, 0
-        if len(args) == 3:
-            fmt, ty, src = args
-            if src is None:
-                raise TypeError(f"{fn}: source must not be None")
-            data, source = None, source_to_rgba(src)
-            h, w = source.shape[:2]
-        elif len(args) in (6, 7):
-            width, height, border, fmt, ty, data = args[:6]
-            src_offset = args[6] if len(args) == 7 else 0
-            w, h, border = V.to_int(width), V.to_int(height), V.to_int(border)
-            if not (data is None or is_view(data) or is_offset(data)):
-                data, source = None, source_to_rgba(data)
-        else:
-            raise TypeError("texImage2D takes 6, 9 or 10 arguments")
+        sizes, fmt, ty, data, source, src_offset = _image_args(fn, args, 3, "6, 9 or 10")
+        w, h, border = (V.to_int(v) for v in sizes)
         ifmt, lvl, f, t_ = V.to_int(internalformat), V.to_int(level), V.to_int(fmt), V.to_int(ty)
         found = self._image_target(target, fn)
         if found is None:
@@ -320,21 +329,8 @@ class Webgl2TextureAPI:
     def texSubImage2D(self: Any, target: int, level: int, xoffset: int, yoffset: int,
                       *args: Any) -> None:
         fn = "texSubImage2D"
-        source, src_offset = None, 0
-        if len(args) == 3:
-            fmt, ty, src = args
-            if src is None:
-                raise TypeError(f"{fn}: source must not be None")
-            data, source = None, source_to_rgba(src)
-            h, w = source.shape[:2]
-        elif len(args) in (5, 6):
-            width, height, fmt, ty, data = args[:5]
-            src_offset = args[5] if len(args) == 6 else 0
-            w, h = V.to_int(width), V.to_int(height)
-            if not (data is None or is_view(data) or is_offset(data)):
-                data, source = None, source_to_rgba(data)
-        else:
-            raise TypeError("texSubImage2D takes 7, 9 or 10 arguments")
+        sizes, fmt, ty, data, source, src_offset = _image_args(fn, args, 2, "7, 9 or 10")
+        w, h = (V.to_int(v) for v in sizes)
         lvl, x, y = V.to_int(level), V.to_int(xoffset), V.to_int(yoffset)
         f, t_ = V.to_int(fmt), V.to_int(ty)
         found = self._image_target(target, fn)
