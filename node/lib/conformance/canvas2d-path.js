@@ -83,4 +83,4 @@ function installPaths(Context) {
   };
 }
 
-module.exports = { installPaths };
+module.exports = { deviceBounds, installPaths };

@@ -10,7 +10,7 @@
 
 const { parseColor } = require('./css-color.js');
 const { installText, textState } = require('./canvas2d-text.js');
-const { installPaths } = require('./canvas2d-path.js');
+const { deviceBounds, installPaths } = require('./canvas2d-path.js');
 
 // The pixel hook shared with the WebGL bridge: source[PIXELS]() → {width, height, data} with
 // data an RGBA Uint8Array/Uint8ClampedArray, top-down rows, straight alpha.
@@ -146,17 +146,7 @@ class CanvasRenderingContext2D {
 
   // A user-space rectangle → device pixel bounds [x0, y0, x1, y1] clipped to the canvas.
   _deviceRect(x, y, w, h) {
-    const [sx, sy, tx, ty] = this._state.transform;
-    let x0 = sx * x + tx;
-    let x1 = sx * (x + w) + tx;
-    let y0 = sy * y + ty;
-    let y1 = sy * (y + h) + ty;
-    if (x1 < x0) [x0, x1] = [x1, x0];
-    if (y1 < y0) [y0, y1] = [y1, y0];
-    // A pixel is covered when its centre is inside the rectangle (no anti-aliasing).
-    const clip = (v, max) => Math.min(Math.max(Math.round(v), 0), max);
-    return [clip(x0, this._width), clip(y0, this._height), clip(x1, this._width),
-      clip(y1, this._height)];
+    return deviceBounds(this._state.transform, x, y, w, h, this._width, this._height);
   }
 
   fillRect(x, y, w, h) {
