@@ -25,7 +25,7 @@ from pywebgl.webgl import enums as E
 from pywebgl.webgl import enums_webgl2 as E2
 from pywebgl.webgl import validate as V
 from pywebgl.webgl.objects_webgl2 import WebGLVertexArrayObject
-from pywebgl.webgl.state import VertexArrayState
+from pywebgl.webgl.state import VertexArrayState, bind_vertex_array
 
 INTEGER_ATTRIB_TYPES = {  # vertexAttribIPointer (ES 3.0.6 table 2.5, integer types)
     E.BYTE: 1, E.UNSIGNED_BYTE: 1, E.SHORT: 2, E.UNSIGNED_SHORT: 2, E.INT: 4,
@@ -51,16 +51,7 @@ class Webgl2DrawAPI:
         return self._is(vertexArray, WebGLVertexArrayObject, needs_bind=True)
 
     def bindVertexArray(self: Any, vertexArray: WebGLVertexArrayObject | None) -> None:  # noqa: N803
-        if vertexArray is None:
-            self._vertex_array_binding = None
-            self._vertex_array = self._default_vertex_array
-            return
-        if not self._check_object(vertexArray, WebGLVertexArrayObject, "vertex array",
-                                  bind=True):
-            return
-        vertexArray._ever_bound = True
-        self._vertex_array_binding = vertexArray
-        self._vertex_array = vertexArray._state
+        bind_vertex_array(self, vertexArray, WebGLVertexArrayObject)
 
     # -- instancing (ES 3.0.6 section 2.9.3) -------------------------------------------------
     def drawArraysInstanced(self: Any, mode: int, first: int, count: int,

@@ -103,6 +103,21 @@ class VertexArrayState:
     element_array_buffer: WebGLBuffer | None = None
 
 
+def bind_vertex_array(ctx: Any, vao: Any, cls: type) -> None:
+    """bindVertexArray / bindVertexArrayOES: ``vao`` (a ``cls`` of this context) becomes the
+    current vertex array, None the default one (ES 3.0.6 section 2.10, OES_vertex_array_object);
+    a deleted or foreign object is the error of ``_check_object``."""
+    if vao is None:
+        ctx._vertex_array_binding = None
+        ctx._vertex_array = ctx._default_vertex_array
+        return
+    if not ctx._check_object(vao, cls, "vertex array", bind=True):
+        return
+    vao._ever_bound = True
+    ctx._vertex_array_binding = vao
+    ctx._vertex_array = vao._state
+
+
 @dataclass
 class GenericAttribs:
     """The current generic vertex attribute values (ES 2.0.25 table 6.2, CURRENT_VERTEX_ATTRIB):

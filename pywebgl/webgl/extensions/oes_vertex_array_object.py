@@ -18,7 +18,7 @@ from typing import Any
 from pywebgl.webgl import enums as E
 from pywebgl.webgl.extensions import Extension, ExtensionObject
 from pywebgl.webgl.objects import WebGLBuffer, WebGLVertexArrayObjectOES
-from pywebgl.webgl.state import VertexArrayState
+from pywebgl.webgl.state import VertexArrayState, bind_vertex_array
 
 
 def vertex_arrays(gl: Any) -> Iterator[VertexArrayState]:
@@ -72,16 +72,7 @@ class OES_vertex_array_object(ExtensionObject):  # noqa: N801 - the extension's 
         gl = self._live()
         if gl is None:
             return
-        if arrayObject is None:
-            gl._vertex_array_binding = None
-            gl._vertex_array = gl._default_vertex_array
-            return
-        if not gl._check_object(arrayObject, WebGLVertexArrayObjectOES, "vertex array",
-                                bind=True):
-            return
-        arrayObject._ever_bound = True
-        gl._vertex_array_binding = arrayObject
-        gl._vertex_array = arrayObject._state
+        bind_vertex_array(gl, arrayObject, WebGLVertexArrayObjectOES)
 
 
 EXTENSION = Extension("OES_vertex_array_object", OES_vertex_array_object)
