@@ -709,15 +709,25 @@ class Checker:
                                               "legacy compatibility)")
                     if init_t is not None and q == "const":
                         sym.const_value = decl.init.const
-            elif q == "const":
-                self.err(decl.line, decl.name, "variables with qualifier 'const' must be "
-                         "initialized")
-            if not self.declare(decl.name, sym, decl.line):
-                continue
-            if is_global:
-                self.global_decls.append((sym, decl.init if init_t is not None else None))
-                if q in ("attribute", "uniform", "varying"):
-                    self.interface.append(sym)
+            self.declare_declarator(decl, sym, q, init_t is not None,
+                                    q in ("attribute", "uniform", "varying"))
+
+    def declare_declarator(self, decl: ast.Declarator, sym: Symbol, q: str | None,
+                           init_checked: bool, interface: bool) -> bool:
+        """Enter a checked declarator in scope (False: its name was taken): a ``const``
+        needs an initializer (section 4.3.2); a global joins the globals initialised in
+        order (with its initializer when that checked) and, for ``interface`` storage, the
+        shader interface."""
+        if decl.init is None and q == "const":
+            self.err(decl.line, decl.name, "variables with qualifier 'const' must be "
+                     "initialized")
+        if not self.declare(decl.name, sym, decl.line):
+            return False
+        if sym.is_global:
+            self.global_decls.append((sym, decl.init if init_checked else None))
+            if interface:
+                self.interface.append(sym)
+        return True
 
     def global_init_ok(self, e: ast.Expr) -> bool:
         """ANGLE's ValidateGlobalInitializer for WebGL ESSL 1.00: constants, uniforms, globals
@@ -980,8 +990,6 @@ class Checker:
         self.push()
         self.loop_depth += 1
         try:
-            plan = None
-            ok = True
             if s.init is not None:
                 self.stmt(s.init)
             if s.cond_decl is not None:
@@ -990,53 +998,9 @@ class Checker:
                 self.condition(s.cond, "for")
             if s.step is not None:
                 self.expr(s.step)
-            # Appendix A section 4: the for statement's structure
-            idx = None
-            if not (isinstance(s.init, ast.VarDecl) and len(s.init.declarators) == 1
-                    and s.init.qualifier is None and s.init.declarators[0].sym is not None
-                    and s.init.declarators[0].init is not None
-                    and s.init.declarators[0].sym.type in (INT, FLOAT)):
-                self.err(s.line, "for", "Invalid init declaration in for loop (Appendix A: "
-                         "'int|float i = constant-expression')")
-                ok = False
-            else:
-                d = s.init.declarators[0]
-                idx = d.sym
-                if d.init.const is None:
-                    self.err(d.line, d.name, "Loop index must be initialized with a constant "
-                             "expression")
-                    ok = False
-            if ok:
-                c = s.cond
-                if not (isinstance(c, ast.Binary) and c.op in RELOPS + ("==", "!=")
-                        and isinstance(c.left, ast.Ident) and c.left.sym is idx
-                        and c.right.const is not None and c.right.type == idx.type):
-                    self.err(s.line, "for", "Invalid condition in for loop (Appendix A: "
-                             "'loop-index relop constant-expression')")
-                    ok = False
-            step_v = None
-            if ok:
-                e = s.step
-                one = 1 if idx.type == INT else 1.0
-                if isinstance(e, (ast.Postfix, ast.Unary)) and e.op in ("++", "--") and \
-                        isinstance(e.operand, ast.Ident) and e.operand.sym is idx:
-                    step_v = one if e.op == "++" else -one
-                elif isinstance(e, ast.Assign) and e.op in ("+=", "-=") and \
-                        isinstance(e.target, ast.Ident) and e.target.sym is idx and \
-                        e.value.const is not None and e.value.type == idx.type:
-                    v = e.value.const.reshape(-1)[0].item()
-                    step_v = v if e.op == "+=" else -v
-                else:
-                    self.err(s.line, "for", "Invalid expression in for loop (Appendix A: "
-                             "'i++', 'i--', 'i += constant', 'i -= constant')")
-                    ok = False
-            if ok:
-                idx.loop_index = True
-                start = s.init.declarators[0].init.const.reshape(-1)[0].item()
-                limit = s.cond.right.const.reshape(-1)[0].item()
-                plan = LoopPlan(idx, start, s.cond.op, limit, step_v)
-                self.loop_indices.append(idx)
-            s.plan = plan
+            plan = s.plan = self.loop_plan(s)
+            if plan is not None:
+                self.loop_indices.append(plan.index)
             try:
                 # grammar (section 9): the body is statement_no_new_scope, so a braced body
                 # shares the for-init scope and cannot redeclare the loop index (6.3)
@@ -1051,6 +1015,58 @@ class Checker:
         finally:
             self.loop_depth -= 1
             self.pop()
+
+    def loop_plan(self, s: ast.For) -> LoopPlan | None:
+        """Appendix A section 4: the only for loops ES 1.00 allows (errors for others);
+        the plan marks the loop index, which the body may not assign."""
+        plan = None
+        ok = True
+        # Appendix A section 4: the for statement's structure
+        idx = None
+        if not (isinstance(s.init, ast.VarDecl) and len(s.init.declarators) == 1
+                and s.init.qualifier is None and s.init.declarators[0].sym is not None
+                and s.init.declarators[0].init is not None
+                and s.init.declarators[0].sym.type in (INT, FLOAT)):
+            self.err(s.line, "for", "Invalid init declaration in for loop (Appendix A: "
+                     "'int|float i = constant-expression')")
+            ok = False
+        else:
+            d = s.init.declarators[0]
+            idx = d.sym
+            if d.init.const is None:
+                self.err(d.line, d.name, "Loop index must be initialized with a constant "
+                         "expression")
+                ok = False
+        if ok:
+            c = s.cond
+            if not (isinstance(c, ast.Binary) and c.op in RELOPS + ("==", "!=")
+                    and isinstance(c.left, ast.Ident) and c.left.sym is idx
+                    and c.right.const is not None and c.right.type == idx.type):
+                self.err(s.line, "for", "Invalid condition in for loop (Appendix A: "
+                         "'loop-index relop constant-expression')")
+                ok = False
+        step_v = None
+        if ok:
+            e = s.step
+            one = 1 if idx.type == INT else 1.0
+            if isinstance(e, (ast.Postfix, ast.Unary)) and e.op in ("++", "--") and \
+                    isinstance(e.operand, ast.Ident) and e.operand.sym is idx:
+                step_v = one if e.op == "++" else -one
+            elif isinstance(e, ast.Assign) and e.op in ("+=", "-=") and \
+                    isinstance(e.target, ast.Ident) and e.target.sym is idx and \
+                    e.value.const is not None and e.value.type == idx.type:
+                v = e.value.const.reshape(-1)[0].item()
+                step_v = v if e.op == "+=" else -v
+            else:
+                self.err(s.line, "for", "Invalid expression in for loop (Appendix A: "
+                         "'i++', 'i--', 'i += constant', 'i -= constant')")
+                ok = False
+        if ok:
+            idx.loop_index = True
+            start = s.init.declarators[0].init.const.reshape(-1)[0].item()
+            limit = s.cond.right.const.reshape(-1)[0].item()
+            plan = LoopPlan(idx, start, s.cond.op, limit, step_v)
+        return plan
 
     # -- expressions -------------------------------------------------------------------------
     def expr(self, e: ast.Expr) -> Type | None:
@@ -1087,32 +1103,7 @@ class Checker:
         if isinstance(e, ast.Assign):
             return self.assign(e)
         if isinstance(e, ast.Ternary):
-            ct = self.expr(e.cond)
-            at = self.expr(e.then)
-            bt = self.expr(e.other)
-            if ct is not None and ct != BOOL:
-                self.err(e.line, "?:", "boolean expression expected")
-                return None
-            if at is None or bt is None:
-                return None
-            if at != bt:
-                self.err(e.line, "?:", "wrong operand types - no operation '?:' exists that "
-                         f"takes a left-hand operand of type '{at}' and a right operand of "
-                         f"type '{bt}' (or there is no acceptable conversion)")
-                return None
-            if at.is_array:
-                self.err(e.line, "?:", "ternary operator is not allowed for arrays")
-                return None
-            if at.is_struct:
-                # ANGLE (WebGL, ESSL 1.00): structures are not allowed either
-                self.err(e.line, "?:", "ternary operator is not allowed for structures in "
-                         "ESSL 1.0 and webgl")
-                return None
-            if e.cond.const is not None and e.then.const is not None and \
-                    e.other.const is not None:
-                e.type = at  # fold() normalises by the expression's type
-                self.fold(e)
-            return at
+            return self.ternary(e)
         if isinstance(e, ast.Comma):
             self.expr(e.left)
             rt = self.expr(e.right)
@@ -1160,12 +1151,46 @@ class Checker:
             e.const = s.const_value
         return s.type
 
+    def ternary(self, e: ast.Ternary) -> Type | None:
+        """Section 5.7: a boolean condition and two operands of one type."""
+        ct = self.expr(e.cond)
+        at = self.expr(e.then)
+        bt = self.expr(e.other)
+        if ct is not None and ct != BOOL:
+            self.err(e.line, "?:", "boolean expression expected")
+            return None
+        if at is None or bt is None:
+            return None
+        if at != bt:
+            return self.bad_operands("?:", at, bt, e.line)
+        refused = self.ternary_refusal(at)
+        if refused is not None:
+            self.err(e.line, "?:", refused)
+            return None
+        if e.cond.const is not None and e.then.const is not None and \
+                e.other.const is not None:
+            e.type = at  # fold() normalises by the expression's type
+            self.fold(e)
+        return at
+
+    def ternary_refusal(self, t: Type) -> str | None:
+        """Why ``?:`` may not yield operands of type ``t`` (None: it may)."""
+        if t.is_array:
+            return "ternary operator is not allowed for arrays"
+        if t.is_struct:  # ANGLE (WebGL, ESSL 1.00): structures are not allowed either
+            return "ternary operator is not allowed for structures in ESSL 1.0 and webgl"
+        return None
+
+    def bad_operands(self, op: str, a: Type, b: Type, line: int) -> None:
+        self.err(line, op, f"wrong operand types - no operation '{op}' exists that takes a "
+                 f"left-hand operand of type '{a}' and a right operand of type '{b}' (or "
+                 "there is no acceptable conversion)")
+        return None
+
     # operator typing (section 5.9)
     def arith_type(self, op: str, a: Type, b: Type, line: int) -> Type | None:
         def bad() -> None:
-            self.err(line, op, f"wrong operand types - no operation '{op}' exists that takes a "
-                     f"left-hand operand of type '{a}' and a right operand of type '{b}' (or "
-                     "there is no acceptable conversion)")
+            self.bad_operands(op, a, b, line)
 
         if not (a.is_numeric_basic and b.is_numeric_basic) or a.kind == "bool" or \
                 b.kind == "bool" or a.kind != b.kind:
@@ -1200,24 +1225,15 @@ class Checker:
             t = self.arith_type(op, a, b, e.line)
         elif op in RELOPS:
             if a != b or not a.is_scalar or a.kind == "bool":
-                self.err(e.line, op, f"wrong operand types - no operation '{op}' exists that "
-                         f"takes a left-hand operand of type '{a}' and a right operand of "
-                         f"type '{b}' (or there is no acceptable conversion)")
-                return None
+                return self.bad_operands(op, a, b, e.line)
             t = BOOL
         elif op in ("==", "!="):
             if a != b or a.is_array or a.contains_sampler() or a.contains_array():
-                self.err(e.line, op, f"wrong operand types - no operation '{op}' exists that "
-                         f"takes a left-hand operand of type '{a}' and a right operand of "
-                         f"type '{b}' (or there is no acceptable conversion)")
-                return None
+                return self.bad_operands(op, a, b, e.line)
             t = BOOL
         elif op in ("&&", "||", "^^"):
             if a != BOOL or b != BOOL:
-                self.err(e.line, op, f"wrong operand types - no operation '{op}' exists that "
-                         f"takes a left-hand operand of type '{a}' and a right operand of "
-                         f"type '{b}' (or there is no acceptable conversion)")
-                return None
+                return self.bad_operands(op, a, b, e.line)
             t = BOOL
         else:
             self.err(e.line, op, "syntax error")
