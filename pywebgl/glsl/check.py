@@ -38,7 +38,7 @@ from pywebgl import limits
 from . import ast
 from .diagnostics import Sink
 from .interface import VariableInfo
-from .types import BASIC, BOOL, FLOAT, INT, VOID, StructDef, Type, vec_type
+from .types import BASIC_ES100, BOOL, FLOAT, INT, VOID, StructDef, Type, vec_type
 
 SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
 RELOPS = ("<", ">", "<=", ">=")
@@ -184,6 +184,7 @@ class _Abort(Exception):
 
 class Checker:
     version = 100  # the GLSL ES version checked (check_es3.CheckerES3: 300)
+    basic_types: frozenset[str] = BASIC_ES100  # built-in type names of that version
 
     def __init__(self, stage: str, extensions: dict[str, str], sink: Sink,
                  enabled: frozenset[str] = frozenset()) -> None:
@@ -335,7 +336,7 @@ class Checker:
         if spec.struct is not None:
             sd = self.define_struct(spec.struct)
             t = Type(sd.name or f"__anon{self.struct_counter}", sd)
-        elif spec.name in BASIC:
+        elif spec.name in self.basic_types:
             t = Type(spec.name)
         else:
             sd = self.scope.lookup_type(spec.name)

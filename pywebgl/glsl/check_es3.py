@@ -31,6 +31,7 @@ INTERFACE = ("attribute", "varying", "fragout", "uniform")
 
 class CheckerES3(StatementRules, Checker):
     version = 300
+    basic_types = frozenset(BASIC)
 
     def __init__(self, *a: Any, **kw: Any) -> None:
         self.frag_outputs: list[Symbol] = []

@@ -33,6 +33,9 @@ BASIC: dict[str, tuple[str, int, bool]] = {
     "samplerCube": ("sampler", 1, False),
     "void": ("void", 0, False),
 }
+# the type names of GLSL ES 1.00: in a 1.00 shader every other name (uint, mat2x3, sampler3D…)
+# is an ordinary identifier, a struct's name included (conformance shader-with-non-reserved-words)
+BASIC_ES100 = frozenset(BASIC)
 # GLSL ES 3.00 (types_es3.py): uint/uvecN and the samplers of section 4.1.7
 BASIC.update(UINT_TYPES)
 BASIC.update(MATRIX_TYPES)  # matCxR: (float, C columns, matrix); rows in MAT_ROWS

@@ -103,3 +103,17 @@ def test_an_es1_token_cache_does_not_leak_into_es3() -> None:
     # "uint" classified as an identifier by a 1.00 shader first, then as a keyword
     assert compile_shader("float uint;\nvoid main() { uint = 1.0; }\n", "vertex").ok
     errors3(HEAD + "float uint;\n" + VS_BODY)
+
+
+@pytest.mark.parametrize("word", ["uint", "uvec3", "mat2x3", "mat4x2", "sampler2DArray",
+                                  "isampler2D", "samplerCubeShadow"])
+def test_es3_type_names_are_plain_identifiers_in_es1(word: str) -> None:
+    """GLSL ES 1.00 does not reserve 3.00's type names: a struct, its field and a variable may
+    be called ``uint`` (conformance glsl/misc/shader-with-non-reserved-words)."""
+    vs = (f"struct {word} {{ vec4 {word}; }};\nstruct Foo {{ {word} {word}; }};\n"
+          f"attribute vec4 position;\nvoid main() {{ Foo f; f.{word}.{word} = position;\n"
+          f"  gl_Position = f.{word}.{word}; }}\n")
+    result = compile_shader(vs, "vertex")
+    assert result.ok, result.info_log
+    assert not compile_shader("#version 300 es\n" + vs.replace("attribute", "in"), "vertex",
+                              max_version=300).ok
