@@ -92,6 +92,8 @@ function rasterizeText (request) {
 module.exports = createContext
 module.exports.createContext = createContext
 module.exports.WebGLRenderingContext = WebGLRenderingContext
+// the interface object only (constants): createContext makes WebGL 1 contexts
+module.exports.WebGL2RenderingContext = require('./lib/webgl2-interface').WebGL2RenderingContext
 module.exports.registerImageSource = images.registerImageSource
 module.exports.decodeImage = decodeImage
 module.exports.videoSupport = videos.videoSupport

@@ -9,7 +9,7 @@
 const path = require('path');
 const { GLAdapter } = require('../page/gl-adapter.js');
 
-const WEBGL_CLASSES = ['WebGLRenderingContext', 'WebGLBuffer', 'WebGLFramebuffer',
+const WEBGL_CLASSES = ['WebGLRenderingContext', 'WebGL2RenderingContext', 'WebGLBuffer', 'WebGLFramebuffer',
   'WebGLProgram', 'WebGLRenderbuffer', 'WebGLShader', 'WebGLTexture', 'WebGLUniformLocation',
   'WebGLActiveInfo', 'WebGLShaderPrecisionFormat', 'WebGLObject', 'WebGLContextEvent'];
 
