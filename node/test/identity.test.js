@@ -76,3 +76,12 @@ test('deleted objects stay the same objects and is* answers false', () => {
   gl.bindBuffer(gl.ARRAY_BUFFER, buf)
   assert.equal(gl.getError(), gl.INVALID_OPERATION)
 })
+
+test('WebGL2RenderingContext is an interface object: WebGL 2 constants, no constructor', () => {
+  const W = pkg.WebGL2RenderingContext
+  assert.equal(W.TEXTURE_3D, 0x806F)
+  assert.equal(W.prototype.SRGB8_ALPHA8, 0x8C43)
+  assert.equal(W.RGBA, gl.RGBA) // the WebGL 1 constants are there too
+  assert.throws(() => new W(), TypeError)
+  assert.equal(gl instanceof W, false) // createContext makes WebGL 1 contexts
+})
