@@ -14,6 +14,7 @@ const FLAG_REPLY = 1
 const MAX_BATCH = 1 << 20 // send queued calls once they hold this many bytes
 const COPY_LIMIT = 1 << 16 // blobs this large are sent with their call instead of copied
 const CONNECT_TIMEOUT_MS = Number(process.env.PYWEBGL_BRIDGE_TIMEOUT_MS || 120000)
+const SPIN_NS = 200000n // how long a reply is polled for before a blocking read
 
 const sleepCell = new Int32Array(new SharedArrayBuffer(4))
 function sleep (ms) { Atomics.wait(sleepCell, 0, 0, ms) }
@@ -136,7 +137,7 @@ class Bridge {
       if (n === 0) sleep(1)
     }
     this.repFd = fs.openSync(rep, O_RDONLY) // blocking; the writer is connected
-    fs.closeSync(repProbe)
+    this.repSpinFd = repProbe // the same FIFO, non-blocking: polled briefly before blocking
     this.pending = first.subarray(0, got)
   }
 
@@ -276,8 +277,21 @@ class Bridge {
     return reply
   }
 
+  // A reply usually comes within tens of microseconds: poll the non-blocking fd for up to
+  // SPIN_NS before sleeping in read(), so waking this process is not part of the round trip.
   _readSome (buf, offset, max) {
-    const r = fs.readSync(this.repFd, buf, offset, max || buf.length - offset, null)
+    const len = max || buf.length - offset
+    const until = process.hrtime.bigint() + SPIN_NS
+    while (this.repSpinFd >= 0) {
+      try {
+        const n = fs.readSync(this.repSpinFd, buf, offset, len, null)
+        if (n > 0) return n
+        break // end of file: the blocking read below reports it
+      } catch (e) {
+        if (e.code !== 'EAGAIN' || process.hrtime.bigint() > until) break
+      }
+    }
+    const r = fs.readSync(this.repFd, buf, offset, len, null)
     if (r === 0) throw Object.assign(new Error('end of file'), { code: 'EOF' })
     return r
   }
@@ -288,10 +302,10 @@ class Bridge {
     this.dead = true
     this.deathReason = reason
     idBase = this.nextId
-    for (const fd of [this.reqFd, this.repFd]) {
+    for (const fd of [this.reqFd, this.repFd, this.repSpinFd]) {
       try { if (fd >= 0) fs.closeSync(fd) } catch (e) {}
     }
-    this.reqFd = this.repFd = -1
+    this.reqFd = this.repFd = this.repSpinFd = -1
     for (const ctx of this.contexts.values()) ctx._markLost(reason)
   }
 }
