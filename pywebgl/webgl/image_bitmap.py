@@ -23,12 +23,11 @@ from pywebgl.webgl import enums as E
 class ImageBitmap:
     """RGBA8 pixels, row 0 the top row, stored exactly as they are to reach the texture."""
 
-    def __init__(self, rgba: np.ndarray, *, premultiplied: bool = False) -> None:
+    def __init__(self, rgba: np.ndarray) -> None:
         arr = np.ascontiguousarray(rgba, dtype=np.uint8)
         if arr.ndim != 3 or arr.shape[2] != 4:
             raise TypeError("ImageBitmap pixels must be an (h, w, 4) uint8 array")
         self._rgba = arr
-        self.premultiplied = premultiplied
 
     @property
     def width(self) -> int:
